@@ -1,0 +1,123 @@
+// ppconv — command line. Exit status: 0 success, 1 a check failed (compare above --max-rmse),
+// 2 bad input (one line naming the file and the field), 3 internal error.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "golden/error.h"
+#include "io/image_io.h"
+#include "render.h"
+
+namespace {
+
+int cmd_render(const std::string& scene_arg, std::string level, const std::string& out,
+               const std::vector<std::string>& sets, int threads, bool quiet) {
+  using namespace ppconv;
+  const Scene scene = load_scene(scene_arg, sets);
+  if (level.empty()) level = scene.render.level;
+  bool known = false;
+  for (const auto& l : available_levels()) known |= l == level;
+  if (!known) {
+    std::string list;
+    for (const auto& l : available_levels()) list += (list.empty() ? "" : ", ") + l;
+    throw InputError(scene.file, "--level", "level '" + level + "' is not available (this build has " + list + ")");
+  }
+  if (!quiet) std::fprintf(stderr, "ppconv: loading %s\n", scene.file.c_str());
+  const Prepared p = prepare(scene);
+  if (!quiet)
+    std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
+                 p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
+  const RenderRun r = render_level(p, level, true, threads);
+  write_outputs(p, r, out);
+  if (!quiet) {
+    std::printf("level         %s\n", level.c_str());
+    std::printf("scene         %s\n", scene.file.c_str());
+    std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
+                p.fz.perspective ? "perspective" : "parallel");
+    std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
+                r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
+    if (r.vs_float)
+      std::printf("vs golden-float  max_abs %.3g  rmse %.3g  psnr %s dB\n", r.vs_float->max_abs, r.vs_float->rmse,
+                  std::isfinite(r.vs_float->psnr_db) ? std::to_string(r.vs_float->psnr_db).c_str() : "inf");
+    std::printf("outputs       %s/{final.exr,baseplane.exr,final.png,report.json}\n", out.c_str());
+  }
+  return 0;
+}
+
+int cmd_compare(const std::string& a, const std::string& b, double max_rmse, bool json) {
+  using namespace ppconv;
+  const Image A = read_exr(a), B = read_exr(b);
+  if (A.width != B.width || A.height != B.height)
+    throw InputError(b, "image", "size " + std::to_string(B.width) + "x" + std::to_string(B.height) + " differs from " +
+                                     a + " (" + std::to_string(A.width) + "x" + std::to_string(A.height) + ")");
+  const ImageError e = compare_images(A, B);
+  if (json) {
+    nlohmann::json j = {{"max_abs", e.max_abs}, {"rmse", e.rmse},
+                        {"psnr_db", std::isfinite(e.psnr_db) ? nlohmann::json(e.psnr_db) : nlohmann::json(nullptr)}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("max_abs %.6g\nrmse    %.6g\npsnr_db %s\n", e.max_abs, e.rmse,
+                std::isfinite(e.psnr_db) ? std::to_string(e.psnr_db).c_str() : "inf");
+  }
+  if (max_rmse >= 0 && e.rmse > max_rmse) {
+    if (!json) std::printf("FAIL: rmse %.6g > --max-rmse %.6g\n", e.rmse, max_rmse);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ppconv: a hardware model of the parallel pipeline convolution for perspective shear-warp volume "
+               "rendering (Ogata, Pfister, Lauer, Dohi, 2000)"};
+  app.require_subcommand(1);
+
+  auto* render = app.add_subcommand("render", "Render a scene at a model level; writes final.exr, baseplane.exr, "
+                                              "final.png and report.json");
+  std::string scene, level, out = "out";
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+  render->add_option("SCENE", scene, "scene file (TOML) or builtin:NAME (see `ppconv scenes`)")->required();
+  render->add_option("--level", level,
+                     "model level: golden-float, golden-fixed, raycast (default: the scene's render.level, "
+                     "golden-float)");
+  render->add_option("--out", out, "output folder (created if missing)")->capture_default_str();
+  render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
+  render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
+  render->add_flag("--quiet", quiet, "no progress or summary");
+
+  auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
+
+  auto* compare = app.add_subcommand("compare", "Compare two OpenEXR images: max abs error, RMSE, PSNR");
+  std::string ia, ib;
+  double max_rmse = -1;
+  bool json = false;
+  compare->add_option("A", ia, "first image (.exr)")->required();
+  compare->add_option("B", ib, "second image (.exr)")->required();
+  compare->add_option("--max-rmse", max_rmse, "exit 1 when the RMSE is above this");
+  compare->add_flag("--json", json, "print a JSON object {max_abs, rmse, psnr_db}");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*render) return cmd_render(scene, level, out, sets, threads, quiet);
+    if (*scenes) {
+      for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, s.description);
+      return 0;
+    }
+    if (*compare) return cmd_compare(ia, ib, max_rmse, json);
+  } catch (const ppconv::InputError& e) {
+    std::fprintf(stderr, "ppconv: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ppconv: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

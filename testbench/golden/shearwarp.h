@@ -1,0 +1,49 @@
+// ppconv — the golden shear-warp renderers (SPEC sections 2.2-2.4) and the image reference.
+//
+// golden-float is the exact reference: for each base-plane ray and slice it forms the sample
+// at the ray's own position in each of the M slices of the k-pass (ray-consistent, SPEC 2.3),
+// in float. golden-fixed is what the hardware computes (format.h), slot by slot: the k-pass
+// combines the values of one voxel slot across slices, as the systolic k-delay does; for the
+// interpolating kernels (one-hot k-weights) the two coincide up to quantisation.
+#pragma once
+#include <cstdint>
+
+#include "golden/image.h"
+#include "golden/kernel.h"
+#include "golden/transfer.h"
+#include "golden/view.h"
+#include "golden/volume.h"
+#include "scene/config.h"
+#include "scene/scene.h"
+
+namespace ppconv {
+
+struct ShearWarpResult {
+  Image baseplane;       // base_w x base_h, premultiplied RGBA
+  uint64_t samples = 0;  // enabled samples composited
+};
+
+// threads = 0: all hardware threads.
+ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, const Kernel& kernel,
+                                const TransferFunction& tf, const RenderSpec& opts, int threads = 0);
+
+// Observer of golden-fixed's enabled samples in slot order (used by cross-checks of later
+// levels): sheared slot (i, j, k), base-plane ray (u, w), sample scalar s.
+struct FixedSampleSink {
+  virtual ~FixedSampleSink() = default;
+  virtual void sample(int i, int j, int k, int u, int w, int s) = 0;
+};
+
+ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Config& cfg,
+                                const TransferFunction& tf, FixedSampleSink* sink = nullptr);
+
+// The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
+Image warp_to_final(const Image& base, const Factorization& fz, int width, int height);
+
+// Sample-order ray caster (SPEC 2.5): one ray per final pixel (or s x s supersampled), samples
+// on the planes of the principal axis (the slices' spacing), trilinear interpolation,
+// post-classification; opts.raycast_mipmap selects a mip level by the ray footprint.
+Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderSpec& opts,
+              int width, int height, uint64_t* samples = nullptr, int threads = 0);
+
+}  // namespace ppconv

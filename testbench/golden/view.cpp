@@ -1,0 +1,220 @@
+#include "golden/view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "golden/error.h"
+
+namespace ppconv {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Mat3 mul(const Mat3& a, const Mat3& b) {
+  Mat3 r{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) r[i][j] += a[i][k] * b[k][j];
+  return r;
+}
+
+Vec3 apply(const Mat3& m, const Vec3& v) {
+  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2], m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+          m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
+}
+
+Vec3 apply_t(const Mat3& m, const Vec3& v) {  // m^T v
+  return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2], m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
+          m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2]};
+}
+
+}  // namespace
+
+Mat3 invert(const Mat3& m) {
+  const double a = m[0][0], b = m[0][1], c = m[0][2], d = m[1][0], e = m[1][1], f = m[1][2], g = m[2][0],
+               h = m[2][1], i = m[2][2];
+  const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+  const double det = a * A + b * B + c * C;
+  Mat3 r{};
+  r[0] = {A / det, -(b * i - c * h) / det, (b * f - c * e) / det};
+  r[1] = {B / det, (a * i - c * g) / det, -(a * f - c * d) / det};
+  r[2] = {C / det, -(a * h - b * g) / det, (a * e - b * d) / det};
+  return r;
+}
+
+double Factorization::Bi(int k) const {
+  if (!perspective) return -Ti - si * k;
+  const double sg = sigma(k);
+  return ei * (1.0 - sg) - Ti * sg;
+}
+
+double Factorization::Bj(int k) const {
+  if (!perspective) return -Tj - sj * k;
+  const double sg = sigma(k);
+  return ej * (1.0 - sg) - Tj * sg;
+}
+
+Vec3 Factorization::to_sheared(const Vec3& p) const {
+  const double k = mirror_k ? (dims[axis_k] - 1) - p[axis_k] : p[axis_k];
+  return {p[axis_i], p[axis_j], k};
+}
+
+Vec3 Factorization::to_object(const Vec3& sh) const {
+  Vec3 p{};
+  p[axis_i] = sh[0];
+  p[axis_j] = sh[1];
+  p[axis_k] = mirror_k ? (dims[axis_k] - 1) - sh[2] : sh[2];
+  return p;
+}
+
+std::array<double, 2> Factorization::project(const Vec3& p) const {
+  double r[3];
+  for (int row = 0; row < 3; ++row)
+    r[row] = view[row][0] * p[0] + view[row][1] * p[1] + view[row][2] * p[2] + view[row][3];
+  return {r[0] / r[2], r[1] / r[2]};
+}
+
+std::array<double, 2> Factorization::warp_point(double u, double w) const {
+  double r[3];
+  for (int row = 0; row < 3; ++row) r[row] = warp[row][0] * u + warp[row][1] * w + warp[row][2];
+  return {r[0] / r[2], r[1] / r[2]};
+}
+
+std::array<double, 2> Factorization::unwarp_point(double x, double y) const {
+  const Mat3 inv = invert(warp);
+  double r[3];
+  for (int row = 0; row < 3; ++row) r[row] = inv[row][0] * x + inv[row][1] * y + inv[row][2];
+  return {r[0] / r[2], r[1] / r[2]};
+}
+
+Vec3 Factorization::eye_object() const {
+  const Vec3 q = apply_t(R, {0, 0, -D});
+  return {q[0] + eye_frame_origin[0], q[1] + eye_frame_origin[1], q[2] + eye_frame_origin[2]};
+}
+
+Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file) {
+  for (double x : {v.yaw, v.pitch, v.distance})
+    if (!std::isfinite(x)) throw InputError(file, "view", "yaw, pitch and distance must be finite numbers");
+  if (v.image_w < 1 || v.image_h < 1 || v.image_w > 16384 || v.image_h > 16384)
+    throw InputError(file, "view.image", "image size must be in 1..16384");
+
+  Factorization fz;
+  fz.perspective = v.perspective;
+  fz.dims = dims;
+  fz.phi = phi;
+  const double yaw = v.yaw * kPi / 180, pitch = v.pitch * kPi / 180;
+  const Mat3 Ry = {{{std::cos(yaw), 0, std::sin(yaw)}, {0, 1, 0}, {-std::sin(yaw), 0, std::cos(yaw)}}};
+  const Mat3 Rx = {{{1, 0, 0}, {0, std::cos(pitch), -std::sin(pitch)}, {0, std::sin(pitch), std::cos(pitch)}}};
+  fz.R = mul(Rx, Ry);
+  fz.eye_frame_origin = {(dims[0] - 1) / 2.0, (dims[1] - 1) / 2.0, (dims[2] - 1) / 2.0};
+  const double largest = std::max({dims[0], dims[1], dims[2]});
+  const double diag = std::sqrt(double(dims[0]) * dims[0] + double(dims[1]) * dims[1] + double(dims[2]) * dims[2]);
+  fz.cx = (v.image_w - 1) / 2.0;
+  fz.cy = (v.image_h - 1) / 2.0;
+  const double half = std::min(v.image_w, v.image_h) / 2.0;
+
+  // Projection matrix object -> image (homogeneous).
+  const Vec3& c = fz.eye_frame_origin;
+  const Vec3 Rc = apply(fz.R, c);
+  if (!v.perspective) {
+    fz.s = half / (diag / 2.0);
+    for (int a = 0; a < 3; ++a) {
+      fz.view[0][a] = fz.s * fz.R[0][a];
+      fz.view[1][a] = fz.s * fz.R[1][a];
+      fz.view[2][a] = 0;
+    }
+    fz.view[0][3] = fz.cx - fz.s * Rc[0];
+    fz.view[1][3] = fz.cy - fz.s * Rc[1];
+    fz.view[2][3] = 1;
+    fz.view_dir = apply_t(fz.R, {0, 0, 1});
+  } else {
+    if (!(v.distance > 0)) throw InputError(file, "view.distance", "must be positive for a perspective view");
+    fz.D = v.distance * largest;
+    const double r = diag / 2.0;
+    if (fz.D <= r * 1.0001)
+      throw InputError(file, "view.distance", "the eye is inside the volume's bounding sphere");
+    fz.f = half / std::tan(std::asin(r / fz.D));
+    // x w = f q_x + cx (q_z + D), w = q_z + D, q = R p - R c
+    for (int a = 0; a < 3; ++a) {
+      fz.view[0][a] = fz.f * fz.R[0][a] + fz.cx * fz.R[2][a];
+      fz.view[1][a] = fz.f * fz.R[1][a] + fz.cy * fz.R[2][a];
+      fz.view[2][a] = fz.R[2][a];
+    }
+    fz.view[0][3] = -fz.f * Rc[0] + fz.cx * (fz.D - Rc[2]);
+    fz.view[1][3] = -fz.f * Rc[1] + fz.cy * (fz.D - Rc[2]);
+    fz.view[2][3] = fz.D - Rc[2];
+    const Vec3 e = fz.eye_object();
+    fz.view_dir = {c[0] - e[0], c[1] - e[1], c[2] - e[2]};
+  }
+
+  // Principal axis and slice order.
+  const Vec3& d = fz.view_dir;
+  int k = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(d[a]) > std::fabs(d[k])) k = a;
+  fz.axis_k = k;
+  fz.axis_i = (k + 1) % 3;
+  fz.axis_j = (k + 2) % 3;
+  fz.mirror_k = d[k] < 0;
+  fz.Ni = dims[fz.axis_i];
+  fz.Nj = dims[fz.axis_j];
+  fz.Nk = dims[fz.axis_k];
+
+  // Projected cell extremes (slot cells span [phi, N + phi) along i and j).
+  double umin = std::numeric_limits<double>::infinity(), umax = -umin, wmin = umin, wmax = -umin;
+  auto extend = [&](double u, double w) {
+    umin = std::min(umin, u);
+    umax = std::max(umax, u);
+    wmin = std::min(wmin, w);
+    wmax = std::max(wmax, w);
+  };
+  if (!v.perspective) {
+    const Vec3 ds = {d[fz.axis_i], d[fz.axis_j], std::fabs(d[fz.axis_k])};
+    fz.si = -ds[0] / ds[2];
+    fz.sj = -ds[1] / ds[2];
+    for (int kk : {0, fz.Nk - 1})
+      for (double i : {phi, fz.Ni + phi})
+        for (double j : {phi, fz.Nj + phi}) extend(i + fz.si * kk, j + fz.sj * kk);
+  } else {
+    const Vec3 e = fz.to_sheared(fz.eye_object());
+    fz.ei = e[0];
+    fz.ej = e[1];
+    fz.k0 = e[2];
+    // Every ray must share the principal axis: for all corners, the k-component of the
+    // direction from the eye is positive and the largest.
+    for (int kk : {0, fz.Nk - 1})
+      for (int i : {0, fz.Ni - 1})
+        for (int j : {0, fz.Nj - 1}) {
+          const double dk = kk - fz.k0, di = i - fz.ei, dj = j - fz.ej;
+          if (!(dk > 0) || std::fabs(di) > dk || std::fabs(dj) > dk)
+            throw InputError(file, "view.distance",
+                             "the eye is too close to the volume: its rays do not share one principal axis");
+        }
+    for (int kk : {0, fz.Nk - 1}) {
+      const double sg = fz.sigma(kk);
+      for (double i : {phi, fz.Ni + phi})
+        for (double j : {phi, fz.Nj + phi}) extend(fz.ei + (i - fz.ei) / sg, fz.ej + (j - fz.ej) / sg);
+    }
+  }
+  fz.Ti = -umin;
+  fz.Tj = -wmin;
+  fz.base_w = static_cast<int>(std::ceil(umax - umin));
+  fz.base_h = static_cast<int>(std::ceil(wmax - wmin));
+
+  // 2D warp: base pixel (u, w) -> sheared point (u - Ti, w - Tj, 0) -> object -> image.
+  // object = O + u * Eu + w * Ew
+  const Vec3 O = fz.to_object({-fz.Ti, -fz.Tj, 0});
+  Vec3 Eu{}, Ew{};
+  Eu[fz.axis_i] = 1;
+  Ew[fz.axis_j] = 1;
+  for (int row = 0; row < 3; ++row) {
+    const auto& P = fz.view[row];
+    fz.warp[row][0] = P[0] * Eu[0] + P[1] * Eu[1] + P[2] * Eu[2];
+    fz.warp[row][1] = P[0] * Ew[0] + P[1] * Ew[1] + P[2] * Ew[2];
+    fz.warp[row][2] = P[0] * O[0] + P[1] * O[1] + P[2] * O[2] + P[3];
+  }
+  return fz;
+}
+
+}  // namespace ppconv

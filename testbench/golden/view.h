@@ -1,0 +1,74 @@
+// ppconv — the view and its shear-warp factorisation (SPEC sections 2.1, 2.2).
+//
+// Conventions (also in the README):
+//  - object space: voxel (x, y, z) centred at integer coordinates, centre c = (dims - 1)/2;
+//  - eye frame: q = R (p - c), R = Rx(pitch) * Ry(yaw); the eye looks along +z_e, x_e to the
+//    right, y_e down (image row 0 at the top); for perspective the eye is at z_e = -D with
+//    D = view.distance * (largest side);
+//  - image: pixel centres at integers, the volume centre at ((W-1)/2, (H-1)/2). Parallel:
+//    x = cx + s q_x with s = min(W, H) / |dims| (the bounding sphere fits). Perspective:
+//    x = cx + f q_x / (q_z + D) with f chosen so that the bounding sphere fits.
+//  - sheared object space (i, j, k): k is the principal axis, (i, j) the next two in cyclic
+//    order (k = z: i = x, j = y; k = x: i = y, j = z; k = y: i = z, j = x); k is mirrored when
+//    the eye is on its high side, so that slice 0 is the front slice, the base plane.
+//  - each slice k maps base-plane pixel u to slice coordinate i = A(k) u + B_i(k) (and w to j
+//    with the same A); A = sigma(k) = 1 - k/k_0 for perspective, 1 for parallel.
+#pragma once
+#include <array>
+#include <string>
+
+namespace ppconv {
+
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<std::array<double, 3>, 3>;
+using Mat34 = std::array<std::array<double, 4>, 3>;
+
+struct ViewSpec {
+  bool perspective = false;
+  double yaw = 0, pitch = 0;  // degrees
+  double distance = 2.0;      // eye to centre, in units of the largest side
+  int image_w = 256, image_h = 256;
+};
+
+struct Factorization {
+  bool perspective = false;
+  std::array<int, 3> dims{0, 0, 0};  // object X, Y, Z
+  int axis_i = 0, axis_j = 1, axis_k = 2;
+  bool mirror_k = false;
+  int Ni = 0, Nj = 0, Nk = 0;  // sheared dims
+  double phi = -0.5;           // cell anchor of the kernel (see Kernel::phi)
+  double si = 0, sj = 0;       // parallel shear per slice
+  double ei = 0, ej = 0, k0 = 0;  // perspective eye in sheared object space (k0 < 0)
+  double Ti = 0, Tj = 0;       // base-plane offsets
+  int base_w = 0, base_h = 0;  // base-plane size
+  Mat34 view{};                // object (x,y,z,1) -> image (x w, y w, w)
+  Mat3 warp{};                 // base plane (u, w, 1) -> image (x w, y w, w)
+  Vec3 view_dir{};             // object-space viewing direction (eye to centre)
+
+  double sigma(int k) const { return perspective ? 1.0 - k / k0 : 1.0; }
+  double sigma_max() const { return sigma(Nk - 1); }
+  double A(int k) const { return sigma(k); }
+  double Bi(int k) const;
+  double Bj(int k) const;
+  // Object point -> sheared (i, j, k) and back.
+  Vec3 to_sheared(const Vec3& p) const;
+  Vec3 to_object(const Vec3& s) const;
+  // Projections, returning image (x, y).
+  std::array<double, 2> project(const Vec3& object_point) const;
+  std::array<double, 2> warp_point(double u, double w) const;
+  std::array<double, 2> unwarp_point(double x, double y) const;  // image -> base plane
+  // Object-space eye position (perspective only).
+  Vec3 eye_object() const;
+  Vec3 eye_frame_origin{};  // c
+  Mat3 R{};                 // eye-frame rotation
+  double D = 0, f = 0, s = 0, cx = 0, cy = 0;
+};
+
+// Factorises the view for a volume. phi is the kernel's cell anchor. Throws InputError
+// (naming `file` and the view.* field) when the eye is inside or too close to the volume,
+// i.e. when the rays do not all share one principal axis.
+Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file);
+
+Mat3 invert(const Mat3& m);
+
+}  // namespace ppconv

@@ -1,0 +1,34 @@
+// The 2D warp of the base-plane image to the final image (SPEC 2.2): inverse mapping of each
+// final pixel centre through the affine (parallel) or projective (perspective) warp, bilinear
+// interpolation of the premultiplied base-plane image, zero outside it.
+#include "golden/shearwarp.h"
+
+#include <cmath>
+
+namespace ppconv {
+
+Image warp_to_final(const Image& base, const Factorization& fz, int width, int height) {
+  Image out(width, height);
+  const Mat3 inv = invert(fz.warp);
+  auto texel = [&](int x, int y) -> std::array<float, 4> {
+    if (x < 0 || y < 0 || x >= base.width || y >= base.height) return {0, 0, 0, 0};
+    return base.at(x, y);
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const double hu = inv[0][0] * x + inv[0][1] * y + inv[0][2];
+      const double hw = inv[1][0] * x + inv[1][1] * y + inv[1][2];
+      const double hh = inv[2][0] * x + inv[2][1] * y + inv[2][2];
+      const double u = hu / hh, w = hw / hh;
+      if (!(u > -1 && w > -1 && u < base.width && w < base.height)) continue;
+      const int u0 = static_cast<int>(std::floor(u)), w0 = static_cast<int>(std::floor(w));
+      const float fu = float(u - u0), fw = float(w - w0);
+      const auto a = texel(u0, w0), b = texel(u0 + 1, w0), c = texel(u0, w0 + 1), d = texel(u0 + 1, w0 + 1);
+      auto& o = out.at(x, y);
+      for (int ch = 0; ch < 4; ++ch)
+        o[ch] = (a[ch] * (1 - fu) + b[ch] * fu) * (1 - fw) + (c[ch] * (1 - fu) + d[ch] * fu) * fw;
+    }
+  return out;
+}
+
+}  // namespace ppconv

@@ -1,0 +1,143 @@
+#include "render.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "golden/error.h"
+#include "io/image_io.h"
+
+namespace ppconv {
+
+const std::vector<std::string>& available_levels() {
+  static const std::vector<std::string> levels = {"golden-float", "golden-fixed", "raycast"};
+  return levels;
+}
+
+Prepared prepare(const Scene& scene) {
+  Prepared p;
+  p.scene = scene;
+  p.volume = load_scene_volume(scene);
+  const auto& d = p.volume.dims;
+  // M may depend on sigma_max (aa- kernels), and the cell anchor phi on M's parity.
+  Factorization first = factorize(scene.view, d, -0.5, scene.file);
+  Kernel k = scene.kernel;
+  k.M = kernel_taps(k.kind, k.width, first.sigma_max());
+  if (k.M > 32)
+    throw InputError(scene.file, "kernel.name",
+                     "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
+  p.fz = factorize(scene.view, d, k.phi(), scene.file);
+  p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
+                    scene.file, scene.hardware.V);
+  return p;
+}
+
+RenderRun render_level(const Prepared& p, const std::string& level, bool compare, int threads) {
+  RenderRun r;
+  r.level = level;
+  const auto& s = p.scene;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (level == "golden-float") {
+    auto res = shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render, threads);
+    r.baseplane = std::move(res.baseplane);
+    r.samples = res.samples;
+    r.final_image = warp_to_final(r.baseplane, p.fz, s.view.image_w, s.view.image_h);
+  } else if (level == "golden-fixed") {
+    auto res = shearwarp_fixed(p.volume, p.fz, p.cfg, s.transfer);
+    r.baseplane = std::move(res.baseplane);
+    r.samples = res.samples;
+    r.final_image = warp_to_final(r.baseplane, p.fz, s.view.image_w, s.view.image_h);
+  } else if (level == "raycast") {
+    r.final_image = raycast(p.volume, p.fz, s.transfer, s.render, s.view.image_w, s.view.image_h, &r.samples, threads);
+  } else {
+    throw InputError("--level", "level", "unknown or unavailable level '" + level + "'");
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (compare) {
+    if (level == "golden-float") {
+      r.vs_float = compare_images(r.final_image, r.final_image);
+    } else {
+      auto ref = shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render, threads);
+      r.vs_float = compare_images(r.final_image, warp_to_final(ref.baseplane, p.fz, s.view.image_w, s.view.image_h));
+    }
+  }
+  return r;
+}
+
+uint64_t peak_rss_bytes() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return uint64_t(ru.ru_maxrss) * 1024;
+}
+
+nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
+  using nlohmann::json;
+  const auto& c = p.cfg;
+  const auto& f = c.fmt;
+  json j;
+  j["level"] = r.level;
+  j["scene"] = p.scene.file;
+  j["description"] = p.scene.description;
+  j["config"] = {
+      {"dims", c.dims},
+      {"V", c.V},
+      {"Np", c.Np},
+      {"M", c.M},
+      {"kernel", to_string(c.kernel.kind)},
+      {"projection", p.fz.perspective ? "perspective" : "parallel"},
+      {"principal_axis", std::string(1, "xyz"[p.fz.axis_k])},
+      {"mirrored", p.fz.mirror_k},
+      {"sigma_max", p.fz.sigma_max()},
+      {"baseplane", {p.fz.base_w, p.fz.base_h}},
+      {"image", {p.scene.view.image_w, p.scene.view.image_h}},
+      {"memory_cycle_ns", c.memory_cycle_ns},
+      {"delays", {{"j_delay", c.j_delay()}, {"k_delay", c.k_delay()}, {"left_folding_delay", c.left_folding_delay()},
+                  {"folding_delay", c.folding_delay()}}},
+      {"formats",
+       {{"voxel_bits", f.voxel_bits}, {"weight_frac_bits", f.weight_frac_bits}, {"phase_bits", f.phase_bits},
+        {"guard_bits", f.guard_bits}, {"dda_frac_bits", f.dda_frac_bits}, {"lut_bits", f.lut_bits},
+        {"lut_index_bits", f.lut_index()}, {"color_bits", f.color_bits}, {"alpha_bits", f.alpha_bits},
+        {"stage_bits", f.stage_bits()}, {"rounding", to_string(f.rounding)},
+        {"saturation", f.saturate ? "saturate" : "wrap"}}},
+  };
+  // What the architecture elaborated from this scene would hold (Table 3 depths; the cycle
+  // and tlm levels report the counts of their elaborated modules instead).
+  const uint64_t V = uint64_t(c.V), Np = uint64_t(c.Np), M = uint64_t(c.M), SB = uint64_t(f.stage_bits());
+  j["resources"] = {
+      {"source", "formula"},
+      {"multipliers", 3 * M * Np},
+      {"adders", 3 * M * Np},
+      {"delay_line_bits", Np * (M > 0 ? M - 1 : 0) * (V / Np + V * V / Np) * SB},
+      {"bank_words", V * V * V / Np},
+      {"banks", Np},
+  };
+  j["cycles"] = nullptr;
+  j["frame_cycles_budget"] = c.frame_reads();
+  j["wall_s"] = r.wall_s;
+  j["cycles_per_s"] = nullptr;
+  j["samples"] = r.samples;
+  j["samples_per_s"] = r.wall_s > 0 ? double(r.samples) / r.wall_s : 0.0;
+  j["peak_rss_bytes"] = peak_rss_bytes();
+  if (r.vs_float) {
+    j["error_vs_golden_float"] = {{"max_abs", r.vs_float->max_abs},
+                                  {"rmse", r.vs_float->rmse},
+                                  {"psnr_db", std::isfinite(r.vs_float->psnr_db) ? json(r.vs_float->psnr_db) : json(nullptr)}};
+  } else {
+    j["error_vs_golden_float"] = nullptr;
+  }
+  return j;
+}
+
+void write_outputs(const Prepared& p, const RenderRun& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const auto path = [&](const char* n) { return (std::filesystem::path(dir) / n).string(); };
+  write_exr(r.final_image, path("final.exr"));
+  // The ray caster has no base plane: its baseplane.exr is the final image's size, empty.
+  write_exr(r.baseplane.width ? r.baseplane : Image(1, 1), path("baseplane.exr"));
+  write_png(r.final_image, path("final.png"));
+  write_text_atomic(path("report.json"), make_report(p, r).dump(2) + "\n");
+}
+
+}  // namespace ppconv
