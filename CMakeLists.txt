@@ -58,6 +58,12 @@ add_executable(ppconv testbench/cli/main.cpp)
 target_compile_options(ppconv PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv PRIVATE ppconv_golden ppconv_volpack CLI11::CLI11)
 
+# --------------------------------------------------------------- benchmark
+# A benchmark measures speed; it is not a test (README "Performance").
+add_executable(ppconv_bench testbench/bench/bench_golden.cpp)
+target_compile_options(ppconv_bench PRIVATE ${PPCONV_WARNINGS})
+target_link_libraries(ppconv_bench PRIVATE ppconv_golden ppconv_volpack CLI11::CLI11)
+
 # -------------------------------------------------------------------- tests
 enable_testing()
 include(GoogleTest)

@@ -69,7 +69,8 @@ void Kernel::weights(double f, double inv_sigma, double* w) const {
       for (int l = 0; l < M; ++l) {
         const double d = (phi() + f - off - l) * inv_sigma;  // (x - tap) / sigma
         double h;
-        if (kind == KernelKind::aa_box) h = (d >= -0.5 && d < 0.5) ? 1.0 : 0.0;
+        // box: the taps in [x - sigma/2, x + sigma/2), i.e. d in (-1/2, 1/2]
+        if (kind == KernelKind::aa_box) h = (d > -0.5 && d <= 0.5) ? 1.0 : 0.0;
         else h = std::fabs(d) < 1 ? 1 - std::fabs(d) : 0.0;
         w[l] = h;
         sum += h;

@@ -219,8 +219,12 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
     for (int s = 0; s <= vol.max_value(); ++s) {
       auto rgba = ctab.rgba[s];
       float al = std::clamp(rgba[3], 0.0f, 1.0f);
+      // VolPack's order: truncate the voxel opacity to n bits, then correct it for the path length.
+      if (opts.opacity_bits > 0) {
+        const float q = float((1 << opts.opacity_bits) - 1);
+        al = std::floor(al * q) / q;
+      }
       if (aexp != 1.0f && al > 0) al = 1.0f - std::pow(1.0f - al, aexp);
-      if (opts.opacity_bits > 0) al = std::floor(al * float((1 << opts.opacity_bits) - 1)) / float((1 << opts.opacity_bits) - 1);
       vtab[s] = {rgba[0] * al, rgba[1] * al, rgba[2] * al, al};
     }
     run_bands(Band<4>{vol, fz, kernel, vtab, nullptr, 1.0f, res.baseplane, 0, 0});

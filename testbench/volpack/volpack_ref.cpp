@@ -1,7 +1,8 @@
 // ppconv — VolPack reference renderer (see volpack_ref.h).
 //
 // VolPack's conventions, from its sources (vp_view.c, vp_renderA.c, vp_compA*.c, vp_warpA*.c)
-// and checked with phantoms (blob centroids agree with Factorization::project to < 0.05 px):
+// and checked with phantoms (single-voxel centroids agree with Factorization::project to
+// < 0.07 px, zero mean; the residue is VolPack's 64-entry warp weight table):
 //  - voxel index n of an axis is sampled at object coordinate n, as in ppconv; but the fixed
 //    "prematrix" maps the volume to the unit cube about dims/2, not about the centre voxel
 //    (dims-1)/2: half a voxel off. VP_MODEL adds the half voxel back (and undoes the 1/maxdim
