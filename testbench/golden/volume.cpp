@@ -85,6 +85,16 @@ Volume make_phantom(const std::string& name, std::array<int, 3> d, int period) {
           const double r = std::sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz));
           const double R = 0.45 * side;
           val = r < R ? 255.0 * (1.0 - r / R) : 0;
+        } else if (name == "blobs") {
+          // Smooth and asymmetric: three Gaussian blobs of different sizes and peaks.
+          const double u = x / double(d[0]), w = y / double(d[1]), t = z / double(d[2]);
+          struct B { double x, y, z, r, peak; };
+          const B blobs[] = {{0.35, 0.4, 0.45, 0.16, 255}, {0.68, 0.62, 0.4, 0.1, 180}, {0.5, 0.3, 0.72, 0.07, 220}};
+          for (const B& b : blobs) {
+            const double r2 = ((u - b.x) * (u - b.x) + (w - b.y) * (w - b.y) + (t - b.z) * (t - b.z)) / (b.r * b.r);
+            val += b.peak * std::exp(-r2);
+          }
+          val = std::min(val, 255.0);
         } else if (name == "engine") {
           // A block (walls of density 200 around a core of 110) with bores along y and x of
           // different radii (empty, or filled with a 60 liner), and a ribbed top.

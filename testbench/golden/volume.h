@@ -34,6 +34,8 @@ Volume load_den(const std::string& path, const std::string& scene_file);
 //  checker: 3D checkerboard of 255/0 cells; `period` voxels per full cycle (cell = period/2);
 //  sphere:  a ball of radius 0.45 size with density ramping from 255 at the centre to 0 at
 //           the surface (smooth, for the reference comparisons);
+//  blobs:   three Gaussian blobs of different sizes and peaks (smooth and asymmetric, for the
+//           comparisons with the ray caster, where a sphere would hide a wrong rotation);
 //  engine:  a block with walls and cylindrical bores of different densities (Fig. 11 d-f).
 Volume make_phantom(const std::string& name, std::array<int, 3> dims, int period);
 

@@ -178,8 +178,8 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   v.period = r.integer("volume", "period", v.period);
   if (v.period < 1) r.fail("volume.period", "must be at least 1");
   if (v.source == "builtin") {
-    if (v.name != "cube" && v.name != "checker" && v.name != "sphere" && v.name != "engine")
-      r.fail("volume.name", "unknown phantom '" + v.name + "' (expected cube, checker, sphere or engine)");
+    if (v.name != "cube" && v.name != "checker" && v.name != "sphere" && v.name != "engine" && v.name != "blobs")
+      r.fail("volume.name", "unknown phantom '" + v.name + "' (expected cube, checker, sphere, blobs or engine)");
   } else {
     if (v.path.empty()) r.fail("volume.path", "is required for a " + v.source + " volume");
     if (v.source == "raw" && !r.node("volume", "dims")) r.fail("volume.dims", "is required for a raw volume");
