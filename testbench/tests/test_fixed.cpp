@@ -1,1 +1,192 @@
+// golden-fixed against the exact sample (SPEC section 5): for each format tested, every enabled
+// sample stays within the bound derived from that format; the DDA keeps its accumulated error
+// below one weight step for V up to 1024.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "golden/dda.h"
+#include "golden/shearwarp.h"
+#include "render.h"
+
+using namespace ppconv;
+
+namespace {
+
+struct Collect : FixedSampleSink {
+  struct S {
+    int i, j, k, u, w, s;
+  };
+  std::vector<S> v;
+  void sample(int i, int j, int k, int u, int w, int s) override { v.push_back({i, j, k, u, w, s}); }
+};
+
+// The exact sample of ray (u, w) on slice k, in double, for an interpolating kernel (its
+// k-weights are one-hot: the sample is the 2D resampling of slice k at the ray's position).
+double exact_sample(const Prepared& p, int u, int w, int k, int* slot_i, int* slot_j) {
+  const auto& fz = p.fz;
+  const Kernel& kr = p.cfg.kernel;
+  const double x = fz.A(k) * u + fz.Bi(k) - kr.phi(), y = fz.A(k) * w + fz.Bj(k) - kr.phi();
+  const int si = int(std::floor(x)), sj = int(std::floor(y));
+  *slot_i = si;
+  *slot_j = sj;
+  double wi[64], wj[64];
+  kr.weights(x - si, 1.0, wi);
+  kr.weights(y - sj, 1.0, wj);
+  double s = 0;
+  for (int m = 0; m < kr.M; ++m)
+    for (int l = 0; l < kr.M; ++l) {
+      const int i = si + kr.first_tap_offset() + l, j = sj + kr.first_tap_offset() + m;
+      if (i < 0 || j < 0 || i >= fz.Ni || j >= fz.Nj) continue;
+      Vec3 obj = fz.to_object({double(i), double(j), double(k)});
+      s += wi[l] * wj[m] * p.volume.at(int(obj[0]), int(obj[1]), int(obj[2]));
+    }
+  return s;
+}
+
+// The bound of format.h, derived step by step (interpolating kernels, one-hot k-pass):
+//  Sw   = max sum |w_l| (1, or 1.25 for lagrange3 at tau = +-1/2);
+//  Lf   = max |d(sum w_l v_l)/df| per unit of value range: 1 for lagrange2 and lagrange3;
+//  df   = phase truncation 2^-P plus the DDA error (< 2^-P by the auto rule): 2 * 2^-P;
+//  dw   = sum |w_q - w| <= (2M - 1) 2^-(W+1) (M roundings, the residual carries up to M halves);
+//  rho  = 1/2 for round-to-nearest, 1 for truncation (per rounding, in units of the result).
+//  i-pass: e_a = dw vmax + Lf df vmax + rho 2^-G
+//  j-pass: e_b = Sw e_a + dw Sw vmax + Lf df Sw vmax + rho 2^-G
+//  k-pass: e_s = e_b + rho (the one-hot weight is exact; s rounds to an integer)
+double derived_bound(const Config& c) {
+  const auto& f = c.fmt;
+  const double vmax = (1 << f.voxel_bits) - 1;
+  const int M = c.M;
+  const double Sw = c.kernel.kind == KernelKind::lagrange3 ? 1.25 : 1.0;
+  const double Lf = c.kernel.kind == KernelKind::nearest ? 0.0 : 1.0;
+  const double df = 2 * std::ldexp(1.0, -f.phase_bits);
+  const double dw = (2 * M - 1) * std::ldexp(1.0, -(f.weight_frac_bits + 1));
+  const double rho = f.rounding == Rounding::nearest ? 0.5 : 1.0;
+  const double ea = dw * vmax + Lf * df * vmax + rho * std::ldexp(1.0, -f.guard_bits);
+  const double eb = Sw * ea + dw * Sw * vmax + Lf * df * Sw * vmax + rho * std::ldexp(1.0, -f.guard_bits);
+  return eb + rho;
+}
+
+struct Outcome {
+  double max_err = 0, bound = 0;
+  size_t samples = 0, slot_changes = 0;
+};
+
+Outcome run(const std::string& kernel, bool persp, const std::vector<std::string>& fmt) {
+  std::vector<std::string> sets = {"volume.name=blobs", "volume.size=[48,40,36]", "view.image=[96,96]",
+                                   "kernel.name=" + kernel, "view.yaw=23", "view.pitch=-14", "view.distance=3"};
+  if (persp) sets.push_back("view.projection=perspective");
+  sets.insert(sets.end(), fmt.begin(), fmt.end());
+  const Prepared p = prepare(load_scene("builtin:sphere256", sets));
+  Collect c;
+  shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer, &c);
+  Outcome o;
+  o.bound = derived_bound(p.cfg);
+  o.samples = c.v.size();
+  const double vmax = (1 << p.cfg.fmt.voxel_bits) - 1;
+  for (const auto& s : c.v) {
+    int si, sj;
+    const double e = std::clamp(exact_sample(p, s.u, s.w, s.k, &si, &sj), 0.0, vmax);
+    if (si != s.i || sj != s.j) {  // the DDA put the ray in the neighbouring cell (at a cell edge)
+      ++o.slot_changes;
+      if (p.cfg.kernel.kind == KernelKind::nearest) continue;  // nearest jumps there by design
+    }
+    o.max_err = std::max(o.max_err, std::fabs(s.s - e));
+  }
+  return o;
+}
+
+const std::map<std::string, std::vector<std::string>> kFormats = {
+    {"default W10 P8 G4", {}},
+    {"narrow W8 P6 G2", {"format.weight_frac_bits=8", "format.phase_bits=6", "format.guard_bits=2"}},
+    {"wide W14 P12 G6", {"format.weight_frac_bits=14", "format.phase_bits=12", "format.guard_bits=6"}},
+    {"truncating W10 P8 G4", {"format.rounding=truncate"}},
+    {"wrapping W10 P8 G4", {"format.saturation=wrap"}},
+};
+
+}  // namespace
+
+TEST(FixedAgainstExact, EverySampleStaysInsideTheBoundDerivedFromItsFormat) {
+  for (const auto& [name, fmt] : kFormats)
+    for (const char* k : {"nearest", "lagrange2", "lagrange3"})
+      for (bool persp : {false, true}) {
+        const Outcome o = run(k, persp, fmt);
+        std::cout << name << " " << k << (persp ? " perspective" : " parallel") << ": " << o.samples
+                  << " samples, max error " << o.max_err << " (bound " << o.bound << "), " << o.slot_changes
+                  << " at a cell edge\n";
+        ASSERT_GT(o.samples, 1000u);
+        EXPECT_LE(o.max_err, o.bound) << name << " " << k;
+        EXPECT_LT(o.slot_changes, o.samples / 500 + 1) << name << " " << k;  // only at cell edges
+      }
+}
+
+TEST(FixedAgainstExact, ErrorShrinksWithTheWeightAndPhaseBits) {
+  const Outcome narrow = run("lagrange3", true, kFormats.at("narrow W8 P6 G2"));
+  const Outcome wide = run("lagrange3", true, kFormats.at("wide W14 P12 G6"));
+  EXPECT_GT(narrow.max_err, wide.max_err);
+  EXPECT_GT(narrow.max_err, 1.0);  // 6 phase bits are visible: the bound is not vacuous
+}
+
+TEST(FixedAgainstExact, SixteenBitVoxelsKeepTheirRange) {
+  Prepared p = prepare(load_scene("builtin:sphere256", {"volume.name=blobs", "volume.size=[32,32,32]",
+                                                         "kernel.name=lagrange3", "view.image=[64,64]"}));
+  for (auto& v : p.volume.data) v = uint16_t(v * 257);  // 0..65535
+  p.volume.bits = 16;
+  p.cfg.fmt.voxel_bits = 16;
+  Collect c;
+  shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer, &c);
+  double max_err = 0;
+  for (const auto& s : c.v) {
+    int si, sj;
+    max_err = std::max(max_err, std::fabs(s.s - std::clamp(exact_sample(p, s.u, s.w, s.k, &si, &sj), 0.0, 65535.0)));
+  }
+  EXPECT_LE(max_err, derived_bound(p.cfg));
+  EXPECT_GT(max_err, 0.0);
+}
+
+TEST(ShearDDA, AccumulatedErrorStaysBelowOneWeightStepUpToV1024) {
+  // Perspective 1024^3, the worst scale at the last slice; every slot of several slices.
+  ViewSpec v;
+  v.perspective = true;
+  v.yaw = 9;
+  v.pitch = -6;
+  v.distance = 1.3;
+  Kernel kr;
+  kr.kind = KernelKind::lagrange3;
+  kr.M = 3;
+  const Factorization fz = factorize(v, {1024, 1024, 1024}, kr.phi(), "test");
+  Formats f;
+  const int F = f.dda_bits(1024, kr.M);
+  ASSERT_GT(fz.sigma_max(), 2.0);
+  double worst = 0;
+  for (int k : {0, 1, 511, 1022, 1023}) {
+    const SliceDDA s = slice_dda(fz, kr, F, k);
+    for (int n = 0; n < 1024; ++n) {
+      const SlotRay r = slot_ray(s, s.T0i, n, f.phase_bits);
+      // exact: the ray's position in the cell of slot n
+      const double x = fz.A(k) * double(r.ray) + fz.Bi(k) - kr.phi() - n;
+      const int64_t T = s.T0i + int64_t(n) * s.D;
+      const int64_t rem = (r.ray << F) - T;
+      const double f_fixed = std::ldexp(double((rem * s.A) >> F), -F);
+      if (r.enabled) {
+        worst = std::max(worst, std::fabs(f_fixed - x));
+        EXPECT_GE(x, -std::ldexp(1.0, -f.phase_bits)) << "slice " << k << " slot " << n;
+        EXPECT_LT(x, 1 + std::ldexp(1.0, -f.phase_bits)) << "slice " << k << " slot " << n;
+      }
+    }
+  }
+  std::cout << "DDA: F = " << F << ", worst offset error " << worst << " voxel (one weight step "
+            << std::ldexp(1.0, -f.phase_bits) << ")\n";
+  EXPECT_LT(worst, std::ldexp(1.0, -f.phase_bits));
+  // And with too few fraction bits it would not: the auto rule is needed.
+  const SliceDDA s = slice_dda(fz, kr, f.phase_bits + 2, 1023);
+  double worst_short = 0;
+  for (int n = 0; n < 1024; ++n) {
+    const SlotRay r = slot_ray(s, s.T0i, n, f.phase_bits);
+    const double x = fz.A(1023) * double(r.ray) + fz.Bi(1023) - kr.phi() - n;
+    const int64_t rem = (r.ray << s.F) - (s.T0i + int64_t(n) * s.D);
+    if (r.enabled) worst_short = std::max(worst_short, std::fabs(std::ldexp(double((rem * s.A) >> s.F), -s.F) - x));
+  }
+  EXPECT_GT(worst_short, std::ldexp(1.0, -f.phase_bits));
+}
