@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "golden/shearwarp.h"
@@ -50,6 +51,8 @@ struct Band {
   int w0, w1;
   uint64_t samples = 0;
 
+  bool zero_is_empty = true;  // a sample of value 0 adds nothing: skip where all taps are 0
+
   void run() {
     const int M = kr.M, off = kr.first_tap_offset();
     const int BW = fz.base_w, BH = w1 - w0;
@@ -61,11 +64,16 @@ struct Band {
     const long st_i = stride[fz.axis_i], st_j = stride[fz.axis_j];
     const long st_k = fz.mirror_k ? -stride[fz.axis_k] : stride[fz.axis_k];
     const long k_origin = fz.mirror_k ? long(fz.Nk - 1) * stride[fz.axis_k] : 0;
+    using Px = std::array<float, NC>;
 
     std::vector<AxisTaps> cols(ring_n), rows(ring_n);
-    std::vector<std::vector<std::array<float, NC>>> ring(ring_n, std::vector<std::array<float, NC>>(size_t(BW) * BH));
-    std::vector<std::array<float, NC>> a;
-    std::vector<std::array<float, NC>> acc_row(BW);
+    std::vector<std::vector<Px>> ring(ring_n, std::vector<Px>(size_t(BW) * BH));
+    // [lo, hi) of the rays of each b row (per ring slot) and a row that may be non-zero.
+    std::vector<std::vector<std::pair<int, int>>> brange(ring_n, std::vector<std::pair<int, int>>(BH, {0, 0}));
+    std::vector<std::pair<int, int>> arange;
+    std::vector<Px> a;
+    std::vector<Px> acc_row(BW);
+    std::vector<int> ncols(ring_n, 0);
 
     for (int kp = 0; kp < fz.Nk + ahead; ++kp) {
       if (kp < fz.Nk) {  // 2D resampling of slice kp for every ray of the band
@@ -75,48 +83,76 @@ struct Band {
         AxisTaps& rt = rows[slot];
         ct.build(BW, 0, A, fz.Bi(kp), fz.Ni, kr, inv_s);
         rt.build(BH, w0, A, fz.Bj(kp), fz.Nj, kr, inv_s);
+        ncols[slot] = int(std::count(ct.exists.begin(), ct.exists.end(), 1));
         const std::vector<uint8_t>& cneed = one_hot ? ct.exists : ct.touches;
         const std::vector<uint8_t>& rneed = one_hot ? rt.exists : rt.touches;
+        // the rays that need the slice: cneed is a run [cu0, cu1) since first[] ascends
+        int cu0 = 0, cu1 = BW;
+        while (cu0 < BW && !cneed[cu0]) ++cu0;
+        while (cu1 > cu0 && !cneed[cu1 - 1]) --cu1;
         int jlo = fz.Nj, jhi = -1;
         for (int r = 0; r < BH; ++r)
           if (rneed[r]) {
             jlo = std::min(jlo, std::max(0, rt.first[r]));
             jhi = std::max(jhi, std::min(fz.Nj - 1, rt.first[r] + M - 1));
           }
-        auto& b = ring[slot];
-        std::fill(b.begin(), b.end(), std::array<float, NC>{});
-        if (jhi < jlo) continue;
-        // i-pass: a[j][u]
-        a.assign(size_t(jhi - jlo + 1) * BW, std::array<float, NC>{});
+        auto& br = brange[slot];
+        std::fill(br.begin(), br.end(), std::pair<int, int>{0, 0});
+        if (jhi < jlo || cu0 >= cu1) continue;
+        // i-pass: a[j][u], only where a tap of the ray may be non-zero
+        a.resize(size_t(jhi - jlo + 1) * BW);
+        arange.assign(size_t(jhi - jlo + 1), {0, 0});
         const long kbase = k_origin + long(kp) * st_k;
         for (int j = jlo; j <= jhi; ++j) {
           const long rbase = kbase + long(j) * st_j;
-          auto* arow = &a[size_t(j - jlo) * BW];
-          for (int u = 0; u < BW; ++u) {
-            if (!cneed[u]) continue;
-            std::array<float, NC> s{};
+          const uint16_t* row = &vol.data[rbase];
+          int i0 = 0, i1 = fz.Ni - 1;  // the row's non-zero voxels
+          if (zero_is_empty) {
+            while (i0 < fz.Ni && row[long(i0) * st_i] == 0) ++i0;
+            while (i1 >= i0 && row[long(i1) * st_i] == 0) --i1;
+            if (i1 < i0) continue;  // an empty row: a = 0
+          }
+          // rays whose taps [first, first + M - 1] meet [i0, i1]
+          const int u0 = int(std::lower_bound(ct.first.begin() + cu0, ct.first.begin() + cu1, i0 - M + 1) - ct.first.begin());
+          const int u1 = int(std::upper_bound(ct.first.begin() + u0, ct.first.begin() + cu1, i1) - ct.first.begin());
+          arange[j - jlo] = {u0, u1};
+          Px* arow = &a[size_t(j - jlo) * BW];
+          for (int u = u0; u < u1; ++u) {
+            Px sum{};
             const int c0 = ct.first[u];
             const float* wu = &ct.w[size_t(u) * M];
-            for (int l = 0; l < M; ++l) {
-              const int i = c0 + l;
-              if (i < 0 || i >= fz.Ni) continue;
-              const auto& v = vtab[vol.data[rbase + long(i) * st_i]];
-              for (int c = 0; c < NC; ++c) s[c] += wu[l] * v[c];
+            const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
+            for (int l = l0; l < l1; ++l) {
+              const auto& v = vtab[row[long(c0 + l) * st_i]];
+              for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
             }
-            arow[u] = s;
+            arow[u] = sum;
           }
         }
         // j-pass: b[w][u]
+        auto& b = ring[slot];
         for (int r = 0; r < BH; ++r) {
           if (!rneed[r]) continue;
+          int lo = BW, hi = 0;
+          for (int m = 0; m < M; ++m) {
+            const int j = rt.first[r] + m;
+            if (j < jlo || j > jhi) continue;
+            const auto [alo, ahi] = arange[j - jlo];
+            if (alo < ahi) lo = std::min(lo, alo), hi = std::max(hi, ahi);
+          }
+          if (lo >= hi) continue;
+          br[r] = {lo, hi};
           const float* wr = &rt.w[size_t(r) * M];
-          auto* brow = &b[size_t(r) * BW];
+          Px* brow = &b[size_t(r) * BW];
+          std::fill(brow + lo, brow + hi, Px{});
           for (int m = 0; m < M; ++m) {
             const int j = rt.first[r] + m;
             if (j < jlo || j > jhi || wr[m] == 0.f) continue;
-            const auto* arow = &a[size_t(j - jlo) * BW];
-            for (int u = 0; u < BW; ++u)
-              for (int c = 0; c < NC; ++c) brow[u][c] += wr[m] * arow[u][c];
+            const auto [alo, ahi] = arange[j - jlo];
+            const Px* arow = &a[size_t(j - jlo) * BW];
+            const float wm = wr[m];
+            for (int u = alo; u < ahi; ++u)
+              for (int c = 0; c < NC; ++c) brow[u][c] += wm * arow[u][c];
           }
         }
       }
@@ -126,44 +162,54 @@ struct Band {
       const AxisTaps& ct = cols[sk];
       const AxisTaps& rt = rows[sk];
       double wk[64];
-      if (!one_hot) {
-        // k-weights: the sample lies on slice k (phase -phi inside its cell).
-        kr.weights(-kr.phi(), 1.0 / fz.sigma(k), wk);
-      }
+      if (!one_hot) kr.weights(-kr.phi(), 1.0 / fz.sigma(k), wk);  // on slice k: phase -phi
       for (int r = 0; r < BH; ++r) {
         if (!rt.exists[r]) continue;
-        const std::array<float, NC>* val;
+        samples += uint64_t(ncols[sk]);
+        const Px* val;
+        int lo, hi;
         if (one_hot) {
           val = &ring[0][size_t(r) * BW];
+          std::tie(lo, hi) = brange[0][r];
         } else {
-          std::fill(acc_row.begin(), acc_row.end(), std::array<float, NC>{});
+          lo = BW, hi = 0;
           for (int n = 0; n < M; ++n) {
             const int kk = k + off + n;
             if (kk < 0 || kk >= fz.Nk || wk[n] == 0) continue;
-            const auto* brow = &ring[kk % M][size_t(r) * BW];
+            const auto [blo, bhi] = brange[kk % M][r];
+            if (blo < bhi) lo = std::min(lo, blo), hi = std::max(hi, bhi);
+          }
+          if (lo >= hi) continue;
+          std::fill(acc_row.begin() + lo, acc_row.begin() + hi, Px{});
+          for (int n = 0; n < M; ++n) {
+            const int kk = k + off + n;
+            if (kk < 0 || kk >= fz.Nk || wk[n] == 0) continue;
+            const auto [blo, bhi] = brange[kk % M][r];
+            const Px* brow = &ring[kk % M][size_t(r) * BW];
             const float wn = static_cast<float>(wk[n]);
-            for (int u = 0; u < BW; ++u)
+            for (int u = blo; u < bhi; ++u)
               for (int c = 0; c < NC; ++c) acc_row[u][c] += wn * brow[u][c];
           }
           val = acc_row.data();
         }
+        if (!zero_is_empty) lo = 0, hi = BW;  // (then every a and b row is full)
         auto* out = &base.px[size_t(w0 + r) * BW];
-        for (int u = 0; u < BW; ++u) {
+        for (int u = lo; u < hi; ++u) {
           if (!ct.exists[u]) continue;
-          ++samples;
           auto& o = out[u];
           if (o[3] >= 1.0f) continue;  // saturated: further samples add exactly nothing
           float ca[3], al;
           if constexpr (NC == 1) {
             const auto rgba = ctab->lookup(val[u][0]);
             al = rgba[3];
-            if (alpha_exp != 1.0f && al > 0) al = 1.0f - std::pow(1.0f - std::min(al, 1.0f), alpha_exp);
+            if (al <= 0) continue;
+            if (alpha_exp != 1.0f) al = 1.0f - std::pow(1.0f - std::min(al, 1.0f), alpha_exp);
             for (int c = 0; c < 3; ++c) ca[c] = rgba[c] * al;
           } else {
             al = std::clamp(val[u][3], 0.0f, 1.0f);
+            if (al <= 0) continue;
             for (int c = 0; c < 3; ++c) ca[c] = std::clamp(val[u][c], 0.0f, al);
           }
-          if (al <= 0) continue;
           const float t = 1.0f - o[3];
           for (int c = 0; c < 3; ++c) o[c] += t * ca[c];
           o[3] += t * al;
@@ -227,11 +273,12 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       if (aexp != 1.0f && al > 0) al = 1.0f - std::pow(1.0f - al, aexp);
       vtab[s] = {rgba[0] * al, rgba[1] * al, rgba[2] * al, al};
     }
-    run_bands(Band<4>{vol, fz, kernel, vtab, nullptr, 1.0f, res.baseplane, 0, 0});
+    const bool empty0 = vtab[0][3] == 0 && vtab[0][0] == 0 && vtab[0][1] == 0 && vtab[0][2] == 0;
+    run_bands(Band<4>{vol, fz, kernel, vtab, nullptr, 1.0f, res.baseplane, 0, 0, 0, empty0});
   } else {
     std::vector<std::array<float, 1>> vtab(size_t(vol.max_value()) + 1);
     for (int s = 0; s <= vol.max_value(); ++s) vtab[s] = {float(s)};
-    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0});
+    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0, 0, ctab.rgba[0][3] <= 0});
   }
   return res;
 }

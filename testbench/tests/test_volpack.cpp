@@ -42,8 +42,8 @@
 //    yaw measures 24.4-26.6, so the bound separates "same picture, different classification"
 //    from "different picture";
 //  - pre >= 54 dB: the worst view measures 56.7 (2.7 dB margin = RMSE may grow by 1.36x); a yaw
-//    error of only 0.25 degrees (under half a pixel at the image edge) already drops it to
-//    45.8-50.4, so this bound pins down the view to a fraction of a pixel;
+//    error of only 0.25 degrees (about half a pixel at the rim of the volume's bounding sphere)
+//    already drops it to 45.8-50.4, so this bound pins down the view to a fraction of a pixel;
 //  - pre, with golden-float truncated to 8 bits as VolPack does: >= 58 dB (worst 60.9), and at
 //    least 2 dB above the untruncated comparison (measured +4.2 to +10.6), which checks that the
 //    8-bit output truncation is really what remains;

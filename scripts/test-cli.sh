@@ -1,0 +1,354 @@
+#!/usr/bin/env bash
+# End-to-end tests of the real ppconv binary (CTest `cli_bad_input`).
+#   SPEC section 10: every bad input exits 2 with exactly one line on stderr that names the
+#   file and the field, and leaves no output file (not even a hidden temporary) behind.
+#   SPEC section 7: render writes its four outputs and a complete report.json; compare,
+#   scenes and --help behave as documented.
+# Usage: scripts/test-cli.sh PATH-TO-PPCONV
+# Prints one line per check (ok / FAIL) and ends with "N passed, M failed".
+set -u
+
+if [ $# -lt 1 ] || [ ! -x "$1" ]; then
+  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
+  exit 2
+fi
+PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+command -v python3 >/dev/null || { echo "test-cli.sh: python3 is required" >&2; exit 2; }
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-cli.XXXXXX") || exit 2
+trap 'rm -rf "$T"' EXIT
+cd "$T" || exit 2
+
+passed=0
+failed=0
+ok() { echo "ok   $1"; passed=$((passed + 1)); }
+fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
+check() {  # check NAME COMMAND...: ok if the command succeeds
+  local name=$1
+  shift
+  if "$@"; then ok "$name"; else fail "$name"; fi
+}
+
+# Runs ppconv ARGS with stdout and stderr captured in $T/out.txt and $T/err.txt; sets rc.
+rc=0
+run() {
+  "$PPCONV" "$@" >"$T/out.txt" 2>"$T/err.txt"
+  rc=$?
+}
+
+# True when FILE holds exactly one non-empty, newline-terminated line.
+one_line() {
+  local f=$1
+  [ "$(wc -l <"$f")" -eq 1 ] && [ "$(awk 'END { print NR }' "$f")" -eq 1 ] && [ -n "$(tr -d '\n' <"$f")" ]
+}
+
+# True when DIR is absent or empty (hidden files count).
+absent_or_empty() {
+  [ ! -e "$1" ] || { [ -d "$1" ] && [ -z "$(ls -A "$1")" ]; }
+}
+
+# expect_bad NAME OUTDIR NEEDLE... -- ARGS...
+# Runs `ppconv ARGS`; checks exit 2, one line on stderr containing every NEEDLE (fixed
+# strings: the file and the field), nothing on stdout, and OUTDIR absent or empty.
+expect_bad() {
+  local name=$1 outdir=$2
+  shift 2
+  local needles=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do
+    needles+=("$1")
+    shift
+  done
+  shift
+  run "$@"
+  local err
+  err=$(head -c 400 "$T/err.txt" | tr '\n' '|')
+  if [ "$rc" -eq 2 ]; then ok "$name: exit status 2"; else fail "$name: exit status 2" "got $rc; stderr: $err"; fi
+  if one_line "$T/err.txt"; then ok "$name: one line on stderr"; else fail "$name: one line on stderr" "got: $err"; fi
+  local missing=""
+  for n in "${needles[@]}"; do
+    grep -qF -- "$n" "$T/err.txt" || missing="$missing '$n'"
+  done
+  if [ -z "$missing" ]; then
+    ok "$name: error names ${needles[*]}"
+  else
+    fail "$name: error names ${needles[*]}" "missing$missing in: $err"
+  fi
+  if [ ! -s "$T/out.txt" ]; then ok "$name: nothing on stdout"; else fail "$name: nothing on stdout" "$(head -c 200 "$T/out.txt")"; fi
+  if absent_or_empty "$outdir"; then
+    ok "$name: no output left in $(basename "$outdir")"
+  else
+    fail "$name: no output left in $(basename "$outdir")" "found: $(ls -A "$outdir" | tr '\n' ' ')"
+  fi
+}
+
+# json_check FILE PYTHON-EXPRESSION: ok if the expression, with j = the parsed JSON, is true.
+json_check() {
+  python3 - "$1" "$2" <<'EOF'
+import json, sys
+with open(sys.argv[1]) as f:
+    j = json.load(f)
+ok = eval(sys.argv[2], {"j": j, "isinstance": isinstance, "dict": dict, "list": list,
+                        "int": int, "float": float, "str": str, "type": type, "all": all, "len": len})
+sys.exit(0 if ok else 1)
+EOF
+}
+
+# ------------------------------------------------------------------------------ scene files
+# A small, fast base scene: 16^3 builtin sphere, 32x32 image.
+cat >base.toml <<'EOF'
+[volume]
+source = "builtin"
+name = "sphere"
+size = [16, 16, 16]
+[view]
+image = [32, 32]
+EOF
+
+cat >syntax.toml <<'EOF'
+[volume
+source = "builtin"
+EOF
+
+cat >scene.toml <<'EOF'
+[volume]
+size = [16, 16, 16]
+[view]
+image = [32, 32]
+[kernel]
+name = "gaussian"
+EOF
+
+cat >np.toml <<'EOF'
+[volume]
+source = "builtin"
+name = "cube"
+size = [8, 8, 8]
+[hardware]
+pipelines = 4
+V = 10
+EOF
+
+cat >vsmall.toml <<'EOF'
+[volume]
+size = [16, 16, 16]
+[view]
+image = [32, 32]
+[hardware]
+V = 8
+EOF
+
+cat >inside.toml <<'EOF'
+[volume]
+size = [16, 16, 16]
+[view]
+projection = "perspective"
+distance = 0.2
+image = [32, 32]
+EOF
+
+cat >close.toml <<'EOF'
+[volume]
+size = [16, 16, 16]
+[view]
+projection = "perspective"
+distance = 0.9
+yaw = 30
+image = [32, 32]
+EOF
+
+printf '[volume]\nsize = [16, 16, 16]\n[view]\nyaw = nan\nimage = [32, 32]\n' >nan.toml
+printf '[volume]\nsize = [16, 16, 16]\n[view]\nyaw = inf\nimage = [32, 32]\n' >inf.toml
+printf '[volume]\nsize = [16, 16, 16]\n[view]\nyawn = 30\n' >typo.toml
+printf '[volume]\nsize = [16, 16, 16]\n[viewx]\nyaw = 30\n' >section.toml
+printf '[volume]\nsource = "raw"\ndims = [4, 3, 2]\n' >nopath.toml
+
+# Raw volumes in their own folder, referenced relative to the scene file (ppconv runs from $T).
+mkdir -p rawscene/data
+python3 -c 'import sys; open(sys.argv[1], "wb").write(bytes(range(1, 24)))' rawscene/data/short.raw  # 23 bytes
+python3 -c 'import sys; open(sys.argv[1], "wb").write(bytes(range(1, 25)))' rawscene/data/good.raw   # 24 bytes
+printf '[volume]\nsource = "raw"\npath = "data/short.raw"\ndims = [4, 3, 2]\n[view]\nimage = [16, 16]\n' \
+  >rawscene/short.toml
+printf '[volume]\nsource = "raw"\npath = "data/good.raw"\ndims = [4, 3, 2]\n[view]\nimage = [16, 16]\n' \
+  >rawscene/good.toml
+printf '[volume]\nsource = "raw"\npath = "data/absent.raw"\ndims = [4, 3, 2]\n' >rawscene/absent.toml
+
+# VolPack .den files: 62-byte header (int16 version 1, 27 int16 fields with map_len at 24..26,
+# int16 map_warps, int32 map_length), then uint8 voxels.
+mkdir -p den
+python3 - den <<'EOF'
+import struct, sys, os
+d = sys.argv[1]
+def den(X, Y, Z, data=None, version=1):
+    f = [0] * 27
+    f[24], f[25], f[26] = X, Y, Z
+    h = struct.pack("<h27hhi", version, *f, 0, X * Y * Z)
+    assert len(h) == 62
+    n = X * Y * Z
+    return h + bytes((i * 7 + 1) & 255 for i in range(n if data is None else data))
+open(os.path.join(d, "good.den"), "wb").write(den(8, 8, 8))
+open(os.path.join(d, "truncated.den"), "wb").write(den(8, 8, 8, data=500))
+open(os.path.join(d, "badheader.den"), "wb").write(den(8, 8, 8, version=7))
+open(os.path.join(d, "short.den"), "wb").write(den(8, 8, 8)[:30])
+EOF
+for v in good truncated badheader short; do
+  printf '[volume]\nsource = "den"\npath = "%s.den"\n[view]\nimage = [16, 16]\n' "$v" >"den/$v.toml"
+done
+
+# ---------------------------------------------------------------- bad input (SPEC section 10)
+expect_bad "malformed TOML" "$T/o-syntax" syntax.toml "line 1" -- render syntax.toml --out "$T/o-syntax"
+expect_bad "raw size does not match dims" "$T/o-rawshort" rawscene/short.toml volume.dims short.raw -- \
+  render rawscene/short.toml --out "$T/o-rawshort"
+expect_bad "raw file missing" "$T/o-rawabsent" rawscene/absent.toml volume.path -- \
+  render rawscene/absent.toml --out "$T/o-rawabsent"
+expect_bad "raw without volume.path" "$T/o-nopath" nopath.toml volume.path -- render nopath.toml --out "$T/o-nopath"
+expect_bad "unknown kernel in the scene" "$T/o-kernel" scene.toml kernel.name -- render scene.toml --out "$T/o-kernel"
+mkdir -p "$T/o-existing"
+expect_bad "unknown kernel by --set, existing --out folder" "$T/o-existing" base.toml kernel.name -- \
+  render base.toml --set kernel.name=gaussian --out "$T/o-existing"
+check "existing --out folder is kept" test -d "$T/o-existing"
+expect_bad "N_p does not divide the padded V" "$T/o-np" np.toml hardware.pipelines -- render np.toml --out "$T/o-np"
+expect_bad "N_p does not divide V (by --set)" "$T/o-np2" base.toml hardware. -- \
+  render base.toml --set hardware.pipelines=3 --set hardware.V=16 --out "$T/o-np2"
+expect_bad "V smaller than the volume" "$T/o-vsmall" vsmall.toml hardware.V -- render vsmall.toml --out "$T/o-vsmall"
+expect_bad "eye inside the volume" "$T/o-inside" inside.toml view.distance -- render inside.toml --out "$T/o-inside"
+expect_bad "eye too close to the volume" "$T/o-close" close.toml view.distance -- render close.toml --out "$T/o-close"
+expect_bad "NaN in view.yaw" "$T/o-nan" nan.toml view.yaw -- render nan.toml --out "$T/o-nan"
+expect_bad "inf in view.yaw" "$T/o-inf" inf.toml view.yaw -- render inf.toml --out "$T/o-inf"
+expect_bad "--set view.distance=inf" "$T/o-setinf" base.toml view.distance -- \
+  render base.toml --set view.distance=inf --out "$T/o-setinf"
+expect_bad "--set view.pitch=nan" "$T/o-setnan" base.toml view.pitch -- \
+  render base.toml --set view.pitch=nan --out "$T/o-setnan"
+expect_bad "unknown key (typo)" "$T/o-typo" typo.toml view.yawn -- render typo.toml --out "$T/o-typo"
+expect_bad "unknown section" "$T/o-section" section.toml viewx -- render section.toml --out "$T/o-section"
+expect_bad "unknown key by --set" "$T/o-settypo" base.toml kernel.nmae -- \
+  render base.toml --set kernel.nmae=box --out "$T/o-settypo"
+expect_bad "truncated .den" "$T/o-dentrunc" den/truncated.toml volume.path -- \
+  render den/truncated.toml --out "$T/o-dentrunc"
+expect_bad ".den with a bad header" "$T/o-denbad" den/badheader.toml volume.path -- \
+  render den/badheader.toml --out "$T/o-denbad"
+expect_bad ".den shorter than its header" "$T/o-denshort" den/short.toml volume.path -- \
+  render den/short.toml --out "$T/o-denshort"
+expect_bad "unknown built-in scene" "$T/o-builtin" builtin:no-such-scene scene -- \
+  render builtin:no-such-scene --out "$T/o-builtin"
+expect_bad "missing scene file" "$T/o-noscene" absent.toml scene -- render absent.toml --out "$T/o-noscene"
+expect_bad "unknown --level" "$T/o-level" base.toml --level bogus -- render base.toml --level bogus --out "$T/o-level"
+expect_bad "--set without =" "$T/o-set1" base.toml viewyaw section.key=value -- \
+  render base.toml --set viewyaw --out "$T/o-set1"
+expect_bad "--set without a section" "$T/o-set2" base.toml yaw section.key=value -- \
+  render base.toml --set yaw=30 --out "$T/o-set2"
+expect_bad "compare: missing file" "" missing.exr image -- compare missing.exr missing.exr
+expect_bad "compare: not an EXR file" "" base.toml image -- compare base.toml base.toml
+
+# ------------------------------------------------------------------------------ good input
+# The scenes the bad cases were derived from are themselves fine.
+run render base.toml --out "$T/o-base" --quiet
+check "base scene renders (exit 0)" test "$rc" -eq 0
+run render rawscene/good.toml --out "$T/o-rawgood" --quiet
+check "raw volume by a path relative to the scene renders" test "$rc" -eq 0
+run render den/good.toml --out "$T/o-dengood" --quiet
+check "a valid .den volume renders" test "$rc" -eq 0
+
+# render builtin:fig11a: the four outputs and a complete report (SPEC section 7).
+F="$T/fig11a"
+run render builtin:fig11a --out "$F"
+check "render builtin:fig11a exits 0" test "$rc" -eq 0
+for f in final.exr baseplane.exr final.png report.json; do
+  check "fig11a writes $f" test -s "$F/$f"
+done
+check "fig11a leaves only the four outputs (no temporaries)" \
+  test "$(ls -A "$F" | sort | tr '\n' ' ')" = "baseplane.exr final.exr final.png report.json "
+check "final.png is a PNG" test "$(head -c 8 "$F/final.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a"
+check "final.exr is an OpenEXR file" test "$(head -c 4 "$F/final.exr" | od -An -tx1 | tr -d ' \n')" = "762f3101"
+check "report.json parses" json_check "$F/report.json" 'isinstance(j, dict)'
+for k in level scene config resources cycles wall_s cycles_per_s samples samples_per_s peak_rss_bytes \
+  error_vs_golden_float; do
+  check "report.json has $k" json_check "$F/report.json" "'$k' in j"
+done
+for k in V Np M formats; do
+  check "report.json config has $k" json_check "$F/report.json" "'$k' in j['config']"
+done
+for k in max_abs rmse psnr_db; do
+  check "report.json error_vs_golden_float has $k" json_check "$F/report.json" \
+    "isinstance(j['error_vs_golden_float'], dict) and '$k' in j['error_vs_golden_float']"
+done
+check "report.json level is golden-float" json_check "$F/report.json" "j['level'] == 'golden-float'"
+check "report.json scene is builtin:fig11a" json_check "$F/report.json" "j['scene'] == 'builtin:fig11a'"
+check "report.json config: V 64, Np 4, M 2 (lagrange2)" json_check "$F/report.json" \
+  "j['config']['V'] == 64 and j['config']['Np'] == 4 and j['config']['M'] == 2"
+check "report.json config.formats is an object of the format keys" json_check "$F/report.json" \
+  "isinstance(j['config']['formats'], dict) and all(k in j['config']['formats'] for k in
+   ['weight_frac_bits', 'phase_bits', 'guard_bits', 'dda_frac_bits', 'lut_bits', 'color_bits', 'alpha_bits',
+    'rounding', 'saturation'])"
+check "report.json cycles is null at a golden level" json_check "$F/report.json" "j['cycles'] is None"
+check "report.json samples is positive" json_check "$F/report.json" \
+  "isinstance(j['samples'], int) and j['samples'] > 0"
+check "report.json golden-float is 0 from golden-float" json_check "$F/report.json" \
+  "j['error_vs_golden_float']['rmse'] == 0 and j['error_vs_golden_float']['max_abs'] == 0"
+check "report.json peak_rss_bytes is positive" json_check "$F/report.json" "j['peak_rss_bytes'] > 0"
+
+N="$T/fig11a-nearest"
+run render builtin:fig11a --set kernel.name=nearest --out "$N" --quiet
+check "render --set kernel.name=nearest exits 0" test "$rc" -eq 0
+check "--set kernel.name=nearest gives config.M 1" json_check "$N/report.json" "j['config']['M'] == 1"
+check "--set kernel.name=nearest is reported" json_check "$N/report.json" "j['config'].get('kernel') == 'nearest'"
+
+X="$T/fig11a-fixed"
+run render builtin:fig11a --level golden-fixed --out "$X" --quiet
+check "render --level golden-fixed exits 0" test "$rc" -eq 0
+check "golden-fixed report says its level" json_check "$X/report.json" "j['level'] == 'golden-fixed'"
+check "golden-fixed report has a finite error against golden-float" json_check "$X/report.json" \
+  "isinstance(j['error_vs_golden_float']['rmse'], (int, float)) and j['error_vs_golden_float']['rmse'] >= 0"
+
+# compare (SPEC section 7)
+run compare "$F/final.exr" "$F/final.exr"
+check "compare A A exits 0" test "$rc" -eq 0
+check "compare A A prints rmse 0" grep -qE '^rmse +0$' "$T/out.txt"
+check "compare A A prints max_abs 0" grep -qE '^max_abs +0$' "$T/out.txt"
+run compare "$F/final.exr" "$F/final.exr" --max-rmse 0
+check "compare A A --max-rmse 0 exits 0" test "$rc" -eq 0
+run compare "$F/final.exr" "$N/final.exr"
+check "compare of two different renders exits 0 without --max-rmse" test "$rc" -eq 0
+run compare "$F/final.exr" "$N/final.exr" --max-rmse 0
+check "compare of two different renders with --max-rmse 0 exits 1" test "$rc" -eq 1
+run compare "$F/final.exr" "$N/final.exr" --max-rmse 1
+check "compare of two different renders with --max-rmse 1 exits 0" test "$rc" -eq 0
+run compare "$F/final.exr" "$N/final.exr" --json
+check "compare --json exits 0" test "$rc" -eq 0
+check "compare --json prints one JSON object with max_abs, rmse, psnr_db" json_check "$T/out.txt" \
+  "isinstance(j, dict) and all(k in j for k in ['max_abs', 'rmse', 'psnr_db'])"
+check "compare --json of different renders has rmse > 0" json_check "$T/out.txt" "j['rmse'] > 0 and j['max_abs'] > 0"
+cp "$T/out.txt" "$T/cmp.json"
+run compare "$F/final.exr" "$F/final.exr" --json
+check "compare --json A A has rmse 0" json_check "$T/out.txt" "j['rmse'] == 0 and j['max_abs'] == 0"
+run compare "$F/final.exr" "$T/o-base/final.exr"
+check "compare of different image sizes exits 2" test "$rc" -eq 2
+check "compare of different image sizes: one line" one_line "$T/err.txt"
+
+# scenes
+run scenes
+check "scenes exits 0" test "$rc" -eq 0
+for s in demo fig11a fig11b fig11c fig11d fig11e fig11f brainsmall; do
+  check "scenes lists builtin:$s on one line" test "$(grep -cE "^builtin:$s( |\$)" "$T/out.txt")" -eq 1
+done
+check "scenes prints one builtin:NAME per line" test -z "$(grep -vE '^builtin:[A-Za-z0-9_-]+( |$)' "$T/out.txt")"
+# Every listed scene name is accepted by render (checked cheaply: an unknown key fails after loading).
+while read -r name _; do
+  run render "$name" --set view.nokey=1 --out "$T/o-listed"
+  check "$name loads (fails only on the injected unknown key)" grep -qF "view.nokey" "$T/err.txt"
+done <"$T/out.txt"
+
+# --help for the program and every subcommand it lists
+run --help
+check "--help exits 0" test "$rc" -eq 0
+subs=$(awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }' "$T/out.txt")
+for s in render compare scenes; do
+  check "--help lists the $s subcommand" grep -qx "$s" <<<"$subs"
+done
+for s in $subs; do
+  run "$s" --help
+  check "$s --help exits 0" test "$rc" -eq 0
+  check "$s --help prints a usage" grep -q "Usage:" "$T/out.txt"
+done
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
