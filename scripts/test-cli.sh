@@ -32,7 +32,7 @@ check() {  # check NAME COMMAND...: ok if the command succeeds
 # Runs ppconv ARGS with stdout and stderr captured in $T/out.txt and $T/err.txt; sets rc.
 rc=0
 run() {
-  "$PPCONV" "$@" >"$T/out.txt" 2>"$T/err.txt"
+  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
   rc=$?
 }
 
@@ -74,6 +74,7 @@ expect_bad() {
     fail "$name: error names ${needles[*]}" "missing$missing in: $err"
   fi
   if [ ! -s "$T/out.txt" ]; then ok "$name: nothing on stdout"; else fail "$name: nothing on stdout" "$(head -c 200 "$T/out.txt")"; fi
+  [ -z "$outdir" ] && return 0  # compare writes no files
   if absent_or_empty "$outdir"; then
     ok "$name: no output left in $(basename "$outdir")"
   else
@@ -81,16 +82,31 @@ expect_bad() {
   fi
 }
 
-# json_check FILE PYTHON-EXPRESSION: ok if the expression, with j = the parsed JSON, is true.
-json_check() {
-  python3 - "$1" "$2" <<'EOF'
+# json_checks FILE CHECKS: CHECKS holds lines "NAME | PYTHON-EXPRESSION" on the parsed JSON j;
+# one ok / FAIL line per check (one python3 run for all of them: python3 starts slowly).
+PYCHECK='
 import json, sys
-with open(sys.argv[1]) as f:
-    j = json.load(f)
-ok = eval(sys.argv[2], {"j": j, "isinstance": isinstance, "dict": dict, "list": list,
-                        "int": int, "float": float, "str": str, "type": type, "all": all, "len": len})
-sys.exit(0 if ok else 1)
-EOF
+path, checks = sys.argv[1], [l.split(" | ", 1) for l in sys.argv[2].splitlines() if l.strip()]
+try:
+    with open(path) as f:
+        j = json.load(f)
+except Exception as e:
+    for name, _ in checks:
+        print("FAIL\t%s\t%s does not parse as JSON: %s" % (name, path, e))
+    sys.exit(0)
+for name, expr in checks:
+    try:
+        good = bool(eval(expr, {"j": j}))
+        why = "false: " + expr
+    except Exception as e:
+        good, why = False, "%s: %s" % (type(e).__name__, e)
+    print("ok\t%s" % name if good else "FAIL\t%s\t%s" % (name, why))
+'
+json_checks() {
+  local status name why
+  while IFS=$'\t' read -r status name why; do
+    if [ "$status" = ok ]; then ok "$name"; else fail "$name" "$why"; fi
+  done < <(python3 -c "$PYCHECK" "$1" "$2")
 }
 
 # ------------------------------------------------------------------------------ scene files
@@ -259,45 +275,41 @@ check "fig11a leaves only the four outputs (no temporaries)" \
   test "$(ls -A "$F" | sort | tr '\n' ' ')" = "baseplane.exr final.exr final.png report.json "
 check "final.png is a PNG" test "$(head -c 8 "$F/final.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a"
 check "final.exr is an OpenEXR file" test "$(head -c 4 "$F/final.exr" | od -An -tx1 | tr -d ' \n')" = "762f3101"
-check "report.json parses" json_check "$F/report.json" 'isinstance(j, dict)'
+keys=""
 for k in level scene config resources cycles wall_s cycles_per_s samples samples_per_s peak_rss_bytes \
   error_vs_golden_float; do
-  check "report.json has $k" json_check "$F/report.json" "'$k' in j"
+  keys+="report.json has $k | '$k' in j"$'\n'
 done
 for k in V Np M formats; do
-  check "report.json config has $k" json_check "$F/report.json" "'$k' in j['config']"
+  keys+="report.json config has $k | '$k' in j.get('config', {})"$'\n'
 done
 for k in max_abs rmse psnr_db; do
-  check "report.json error_vs_golden_float has $k" json_check "$F/report.json" \
-    "isinstance(j['error_vs_golden_float'], dict) and '$k' in j['error_vs_golden_float']"
+  keys+="report.json error_vs_golden_float has $k | '$k' in (j.get('error_vs_golden_float') or {})"$'\n'
 done
-check "report.json level is golden-float" json_check "$F/report.json" "j['level'] == 'golden-float'"
-check "report.json scene is builtin:fig11a" json_check "$F/report.json" "j['scene'] == 'builtin:fig11a'"
-check "report.json config: V 64, Np 4, M 2 (lagrange2)" json_check "$F/report.json" \
-  "j['config']['V'] == 64 and j['config']['Np'] == 4 and j['config']['M'] == 2"
-check "report.json config.formats is an object of the format keys" json_check "$F/report.json" \
-  "isinstance(j['config']['formats'], dict) and all(k in j['config']['formats'] for k in
-   ['weight_frac_bits', 'phase_bits', 'guard_bits', 'dda_frac_bits', 'lut_bits', 'color_bits', 'alpha_bits',
-    'rounding', 'saturation'])"
-check "report.json cycles is null at a golden level" json_check "$F/report.json" "j['cycles'] is None"
-check "report.json samples is positive" json_check "$F/report.json" \
-  "isinstance(j['samples'], int) and j['samples'] > 0"
-check "report.json golden-float is 0 from golden-float" json_check "$F/report.json" \
-  "j['error_vs_golden_float']['rmse'] == 0 and j['error_vs_golden_float']['max_abs'] == 0"
-check "report.json peak_rss_bytes is positive" json_check "$F/report.json" "j['peak_rss_bytes'] > 0"
+json_checks "$F/report.json" "report.json parses as an object | isinstance(j, dict)
+$keys
+report.json level is golden-float | j['level'] == 'golden-float'
+report.json scene is builtin:fig11a | j['scene'] == 'builtin:fig11a'
+report.json config: V 64, Np 4, M 2 (lagrange2) | (j['config']['V'], j['config']['Np'], j['config']['M']) == (64, 4, 2)
+report.json config.formats holds the format keys | all(k in j['config']['formats'] for k in ['weight_frac_bits', 'phase_bits', 'guard_bits', 'dda_frac_bits', 'lut_bits', 'color_bits', 'alpha_bits', 'rounding', 'saturation'])
+report.json resources is an object | isinstance(j['resources'], dict) and len(j['resources']) > 0
+report.json cycles is null at a golden level | j['cycles'] is None
+report.json samples is positive | isinstance(j['samples'], int) and j['samples'] > 0
+report.json wall_s is a non-negative number | isinstance(j['wall_s'], (int, float)) and j['wall_s'] >= 0
+report.json peak_rss_bytes is positive | j['peak_rss_bytes'] > 0
+report.json golden-float is 0 from golden-float | j['error_vs_golden_float']['rmse'] == 0 and j['error_vs_golden_float']['max_abs'] == 0"
 
 N="$T/fig11a-nearest"
 run render builtin:fig11a --set kernel.name=nearest --out "$N" --quiet
 check "render --set kernel.name=nearest exits 0" test "$rc" -eq 0
-check "--set kernel.name=nearest gives config.M 1" json_check "$N/report.json" "j['config']['M'] == 1"
-check "--set kernel.name=nearest is reported" json_check "$N/report.json" "j['config'].get('kernel') == 'nearest'"
+json_checks "$N/report.json" "--set kernel.name=nearest gives config.M 1 | j['config']['M'] == 1
+--set kernel.name=nearest is reported | j['config'].get('kernel') == 'nearest'"
 
 X="$T/fig11a-fixed"
 run render builtin:fig11a --level golden-fixed --out "$X" --quiet
 check "render --level golden-fixed exits 0" test "$rc" -eq 0
-check "golden-fixed report says its level" json_check "$X/report.json" "j['level'] == 'golden-fixed'"
-check "golden-fixed report has a finite error against golden-float" json_check "$X/report.json" \
-  "isinstance(j['error_vs_golden_float']['rmse'], (int, float)) and j['error_vs_golden_float']['rmse'] >= 0"
+json_checks "$X/report.json" "golden-fixed report says its level | j['level'] == 'golden-fixed'
+golden-fixed report has an error against golden-float | isinstance(j['error_vs_golden_float']['rmse'], (int, float)) and j['error_vs_golden_float']['rmse'] >= 0"
 
 # compare (SPEC section 7)
 run compare "$F/final.exr" "$F/final.exr"
@@ -314,12 +326,10 @@ run compare "$F/final.exr" "$N/final.exr" --max-rmse 1
 check "compare of two different renders with --max-rmse 1 exits 0" test "$rc" -eq 0
 run compare "$F/final.exr" "$N/final.exr" --json
 check "compare --json exits 0" test "$rc" -eq 0
-check "compare --json prints one JSON object with max_abs, rmse, psnr_db" json_check "$T/out.txt" \
-  "isinstance(j, dict) and all(k in j for k in ['max_abs', 'rmse', 'psnr_db'])"
-check "compare --json of different renders has rmse > 0" json_check "$T/out.txt" "j['rmse'] > 0 and j['max_abs'] > 0"
-cp "$T/out.txt" "$T/cmp.json"
+json_checks "$T/out.txt" "compare --json prints one JSON object with max_abs, rmse, psnr_db | isinstance(j, dict) and all(k in j for k in ['max_abs', 'rmse', 'psnr_db'])
+compare --json of different renders has rmse > 0 | j['rmse'] > 0 and j['max_abs'] > 0"
 run compare "$F/final.exr" "$F/final.exr" --json
-check "compare --json A A has rmse 0" json_check "$T/out.txt" "j['rmse'] == 0 and j['max_abs'] == 0"
+json_checks "$T/out.txt" "compare --json A A has rmse 0 | j['rmse'] == 0 and j['max_abs'] == 0"
 run compare "$F/final.exr" "$T/o-base/final.exr"
 check "compare of different image sizes exits 2" test "$rc" -eq 2
 check "compare of different image sizes: one line" one_line "$T/err.txt"
@@ -327,6 +337,7 @@ check "compare of different image sizes: one line" one_line "$T/err.txt"
 # scenes
 run scenes
 check "scenes exits 0" test "$rc" -eq 0
+cp "$T/out.txt" "$T/scenes.txt"
 for s in demo fig11a fig11b fig11c fig11d fig11e fig11f brainsmall; do
   check "scenes lists builtin:$s on one line" test "$(grep -cE "^builtin:$s( |\$)" "$T/out.txt")" -eq 1
 done
@@ -335,7 +346,7 @@ check "scenes prints one builtin:NAME per line" test -z "$(grep -vE '^builtin:[A
 while read -r name _; do
   run render "$name" --set view.nokey=1 --out "$T/o-listed"
   check "$name loads (fails only on the injected unknown key)" grep -qF "view.nokey" "$T/err.txt"
-done <"$T/out.txt"
+done <"$T/scenes.txt"
 
 # --help for the program and every subcommand it lists
 run --help

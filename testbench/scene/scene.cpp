@@ -169,11 +169,12 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   v.type = r.str("volume", "type", v.type);
   if (v.type != "uint8" && v.type != "uint16") r.fail("volume.type", "unknown type '" + v.type + "' (expected uint8 or uint16)");
   v.name = r.str("volume", "name", v.name);
-  v.size = r.int3("volume", "size", v.size);
   if (const auto* n = r.node("volume", "size"); n && n->as_integer()) {  // a single side for a cube
-    const int side = int(n->as_integer()->get());
+    const auto side = n->as_integer()->get();
     if (side < 1 || side > 4096) r.fail("volume.size", "must be in 1..4096");
-    v.size = {side, side, side};
+    v.size = {int(side), int(side), int(side)};
+  } else {
+    v.size = r.int3("volume", "size", v.size);
   }
   v.period = r.integer("volume", "period", v.period);
   if (v.period < 1) r.fail("volume.period", "must be at least 1");

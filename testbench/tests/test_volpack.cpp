@@ -48,6 +48,9 @@
 //    least 2 dB above the untruncated comparison (measured +4.2 to +10.6), which checks that the
 //    8-bit output truncation is really what remains;
 //  - pre - post >= 15 dB in every view (measured 19.3-23.1): matching mode is "much higher".
+// Checked by mutation (throw-away copies of this file): leaving out render.opacity_bits = 8 fails
+// the pre bound in 3 of the 4 views (51.7-53.2 dB; 55.0 in the fourth) and the truncated bound in
+// 3; leaving out render.opacity_correction fails all 16 assertions of (b).
 // The views cover all three principal axes and both slice orders (asserted below, so that the
 // coverage claim cannot silently rot if view conventions change).
 #include <gtest/gtest.h>
