@@ -15,15 +15,17 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
                const std::vector<std::string>& sets, int threads, bool quiet) {
   using namespace ppconv;
   const Scene scene = load_scene(scene_arg, sets);
-  if (level.empty()) level = scene.render.level;
+  const bool from_scene = level.empty();
+  if (from_scene) level = scene.render.level;
   bool known = false;
   for (const auto& l : available_levels()) known |= l == level;
   if (!known) {
     std::string list;
     for (const auto& l : available_levels()) list += (list.empty() ? "" : ", ") + l;
-    throw InputError(scene.file, "--level", "level '" + level + "' is not available (this build has " + list + ")");
+    throw InputError(scene.file, from_scene ? "render.level" : "--level",
+                     "level '" + level + "' is not available (this build has " + list + ")");
   }
-  if (!quiet) std::fprintf(stderr, "ppconv: loading %s\n", scene.file.c_str());
+  // Progress goes to stderr only once the input is known good: a bad input stays one line.
   const Prepared p = prepare(scene);
   if (!quiet)
     std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
@@ -103,7 +105,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "ppconv: error: %s (see --help)\n", e.what());
+    return 2;
   }
   try {
     if (*render) return cmd_render(scene, level, out, sets, threads, quiet);

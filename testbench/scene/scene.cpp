@@ -241,6 +241,14 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   f.validate(file);
   // render options
   s.render.level = r.str("render", "level", "golden-float");
+  {
+    static const char* levels[] = {"golden-float", "golden-fixed", "tlm", "cycle", "rtl", "raycast"};
+    bool ok = false;
+    for (const char* l : levels) ok |= s.render.level == l;
+    if (!ok)
+      r.fail("render.level", "unknown level '" + s.render.level +
+                                 "' (expected golden-float, golden-fixed, tlm, cycle, rtl or raycast)");
+  }
   s.render.classification = r.str("render", "classification", "post");
   if (s.render.classification != "post" && s.render.classification != "pre")
     r.fail("render.classification", "unknown mode '" + s.render.classification + "' (expected post or pre)");
