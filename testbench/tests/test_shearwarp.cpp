@@ -141,3 +141,21 @@ TEST(ShearWarp, FixedAgreesWithFloatOnInterpolatingKernels) {
       EXPECT_GT(r.vs_float->psnr_db, 60.0) << k;
     }
 }
+
+TEST(Figure11, BoxKernelAliasesLessThanNearestOnTheOpaqueCheckerboard) {
+  // Fig. 11(b)/(c): the 128^3 checkerboard at 64 cycles, perspective, nearest against the 3x3x3
+  // box, each measured against a 4x4 supersampled ray cast of the same view on the mip-mapped
+  // volume (the reference for "what a non-aliased image looks like").
+  const std::vector<std::string> small = {"view.image=[128,128]"};
+  Prepared b = prepare(load_scene("builtin:fig11b", small));
+  Prepared c = prepare(load_scene("builtin:fig11c", small));
+  Scene ref_scene = b.scene;
+  ref_scene.render.raycast_supersample = 4;
+  ref_scene.render.raycast_mipmap = 1;
+  const Prepared ref = prepare(ref_scene);
+  const Image reference = render_ray(ref);
+  const double nearest_db = psnr(render_float(b), reference), box_db = psnr(render_float(c), reference);
+  std::cout << "Fig. 11(b) nearest: " << nearest_db << " dB, Fig. 11(c) box: " << box_db
+            << " dB against the supersampled ray cast\n";
+  EXPECT_GT(box_db, nearest_db + 3.0);
+}
