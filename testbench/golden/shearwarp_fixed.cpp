@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "golden/composite.h"
 #include "golden/dda.h"
 #include "golden/shearwarp.h"
 
@@ -16,26 +17,8 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
   const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
   const int SB = fm.stage_bits();
   const int vmax = (1 << fm.voxel_bits) - 1;
-  const int lut_shift = fm.voxel_bits - fm.lut_index();
-  const int L = fm.lut_bits, CA = fm.alpha_bits, CC = fm.color_bits;
-
-  // Classification LUT (Q1.L).
-  const int lut_n = 1 << fm.lut_index();
-  std::vector<std::array<int64_t, 4>> lut(lut_n);
-  for (int idx = 0; idx < lut_n; ++idx) {
-    const double s = double(idx << lut_shift);
-    const auto c = tf.color_at(s);
-    const double a = std::clamp(tf.alpha_at(s), 0.0, 1.0);
-    for (int ch = 0; ch < 3; ++ch) lut[idx][ch] = std::llround(std::clamp(c[ch], 0.0, 1.0) * std::ldexp(1.0, L));
-    lut[idx][3] = std::llround(a * std::ldexp(1.0, L));
-  }
-
+  FixedCompositor comp(fm, tf, fz.base_w, fz.base_h);
   ShearWarpResult res;
-  res.baseplane = Image(fz.base_w, fz.base_h);
-  const size_t BP = size_t(fz.base_w) * fz.base_h;
-  std::vector<int64_t> acc_a(BP, 0);
-  std::vector<std::array<int64_t, 3>> acc_c(BP, {0, 0, 0});
-  const int64_t oneA = int64_t(1) << CA, oneC = int64_t(1) << CC;
 
   std::array<long, 3> stride{1, long(vol.dims[0]), long(vol.dims[0]) * vol.dims[1]};
   const long st_i = stride[fz.axis_i], st_j = stride[fz.axis_j];
@@ -114,20 +97,11 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
         ++res.samples;
         const int u = int(rx.ray), w = int(ry.ray);
         if (sink) sink->sample(i, j, k, u, w, s);
-        const auto& e = lut[s >> lut_shift];
-        const size_t p = size_t(w) * fz.base_w + u;
-        const int64_t t = round_shift((oneA - acc_a[p]) * e[3], L, fm.rounding);
-        acc_a[p] = std::min(acc_a[p] + t, oneA);
-        for (int ch = 0; ch < 3; ++ch)
-          acc_c[p][ch] = std::min(acc_c[p][ch] + round_shift(t * e[ch], CA + L - CC, fm.rounding), oneC);
+        comp.composite(u, w, s);
       }
     }
   }
-  for (size_t p = 0; p < BP; ++p) {
-    auto& o = res.baseplane.px[p];
-    for (int ch = 0; ch < 3; ++ch) o[ch] = float(std::ldexp(double(acc_c[p][ch]), -CC));
-    o[3] = float(std::ldexp(double(acc_a[p]), -CA));
-  }
+  res.baseplane = comp.image();
   return res;
 }
 

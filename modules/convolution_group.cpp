@@ -1,0 +1,140 @@
+#include "modules/convolution_group.h"
+
+#include <algorithm>
+
+namespace ppconv::arch {
+
+ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe, const Geometry& g,
+                                   const ShearDDA& shear, GroupFormat fmt, TableMode table)
+    : name_(name), axis_(axis), p_(pipe), geo_(g), shear_(shear), fmt_(fmt), table_(table) {
+  const int M = g.M;
+  own_fold_ = DelayLine(name + ".folding_delay", g.A);
+  lat_.assign(size_t(M), Element{});
+  for (int s = 0; s < M; ++s) stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.cycles_per_row);
+  const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
+  for (int s = 0; s + 1 < M; ++s)
+    pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname, int(g.period(axis)));
+  P_.assign(size_t(M), Element{});
+  tap_.assign(size_t(M), Element{});
+  path_.assign(size_t(M), TapPath::direct);
+  chain_out_.assign(size_t(std::max(M - 1, 1)), Element{});
+}
+
+int ConvolutionGroup::latency() const { return geo_.A + (geo_.M - 1) * int(1 + period()) + 1; }
+
+Element ConvolutionGroup::start_chain(const Element& own) const {
+  const Geometry& g = geo_;
+  Element c = own;
+  c.v = 0;
+  switch (axis_) {
+    case kI: {
+      const int vslot = mod(long(own.vi) - g.off_v, g.V);
+      const SlotInfo s = shear_.slot(kI, g.real_slot(vslot), own.vk);
+      c.vi = int16_t(vslot);
+      c.si = int16_t(s.slot);
+      c.u = int32_t(s.ray);
+      c.ei = s.enabled;
+      c.ph = int16_t(s.phase);
+      break;
+    }
+    case kJ: {
+      int vslot = own.vr - g.off_v, kk = own.vk;
+      if (vslot >= g.V) vslot -= g.V, ++kk;  // the chain serves the first rows of the next slice
+      const SlotInfo s = shear_.slot(kJ, g.real_slot(vslot), kk);
+      c.vr = int16_t(vslot);
+      c.vk = int16_t(kk);
+      c.sj = int16_t(s.slot);
+      c.w = int32_t(s.ray);
+      c.ej = s.enabled;
+      c.ph = int16_t(s.phase);
+      break;
+    }
+    case kK: {
+      const int vslot = own.vk - g.off_v;
+      c.vk = c.sk = int16_t(vslot);
+      c.ek = vslot >= 0 && vslot < g.N[kK];
+      c.ph = int16_t(shear_.k_phase());
+      break;
+    }
+  }
+  return c;
+}
+
+int64_t ConvolutionGroup::weight(const Element& c, int s) const {
+  if (table_.on) {
+    int64_t w = 1;
+    for (int x = 0; x < s; ++x) w *= table_.base;
+    return w;
+  }
+  const Geometry& g = geo_;
+  const int l = g.tap_of_stage(s);
+  const int slot = axis_ == kI ? c.si : axis_ == kJ ? c.sj : c.sk;
+  const int pos = slot + g.off + l;
+  if (pos < 0 || pos >= g.N[axis_]) return 0;  // taps outside the volume read 0
+  const int slice = axis_ == kK ? c.sk : c.vk;
+  return shear_.weights(c.ph, slice)[l];
+}
+
+// Copies the slot tags of the earlier groups from the centre tap (the one always inside the
+// slot's own row and slice).
+static void take_tags(Element* c, const Element& t, Axis axis) {
+  if (axis == kI) return;
+  c->vi = t.vi;
+  c->si = t.si;
+  c->u = t.u;
+  c->ei = t.ei;
+  if (axis == kK) {
+    c->vr = t.vr;
+    c->sj = t.sj;
+    c->w = t.w;
+    c->ej = t.ej;
+  }
+}
+
+const Element& ConvolutionGroup::step(const Element& own, const Element* chain_in) {
+  const Geometry& g = geo_;
+  const int M = g.M, sc = -g.off_v;
+  // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
+  for (int s = 1; s < M; ++s) lat_[size_t(s)] = chain_in[s - 1];
+  // Own element through A folding delays: W0-D.
+  const Element own_d = own_fold_.step(own);  // own(t - A)
+
+  std::vector<Element>& next = tap_;  // reuse as scratch for the operands
+  Element newP[kMaxM];
+  // stage 0
+  {
+    Element c = start_chain(own_d);
+    if (sc == 0) take_tags(&c, own_d, axis_);
+    c.v = weight(c, 0) * own_d.v;
+    newP[0] = c;
+    next[0] = own_d;
+    path_[0] = TapPath::direct;
+  }
+  for (int s = 1; s < M; ++s) {
+    Element c = pdelay_.empty() ? P_[size_t(s - 1)] : pdelay_[size_t(s - 1)].step(P_[size_t(s - 1)]);
+    TapPath path;
+    const Element t = stages_[size_t(s)].tap(lat_[size_t(s)], p_, c.m, g.Np, g.V, &path);
+    if (s == sc) take_tags(&c, t, axis_);
+    c.v += weight(c, s) * t.v;
+    newP[s] = c;
+    next[size_t(s)] = t;
+    path_[size_t(s)] = path;
+  }
+  // The last stage rounds the group's sum (format.h step 4).
+  Element& last = newP[M - 1];
+  if (!table_.on) {
+    const int64_t r = round_shift(last.v, fmt_.shift, fmt_.rounding);
+    last.v = fmt_.clamp_to_voxels ? std::clamp<int64_t>(r, 0, fmt_.vmax) : fit_signed(r, fmt_.bits, fmt_.saturate);
+  }
+  for (int s = 0; s < M; ++s) P_[size_t(s)] = newP[s];
+  own_d_ = own_d;
+  out_ = P_[size_t(M - 1)];
+  // Publish for the left neighbour: own, L_1 .. L_{M-2}.
+  if (M > 1) {
+    chain_out_[0] = own;
+    for (int s = 1; s + 1 < M; ++s) chain_out_[size_t(s)] = lat_[size_t(s)];
+  }
+  return out_;
+}
+
+}  // namespace ppconv::arch

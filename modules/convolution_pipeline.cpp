@@ -1,0 +1,44 @@
+#include "modules/convolution_pipeline.h"
+
+namespace ppconv::arch {
+
+ConvolutionPipeline::ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g,
+                                         const ShearDDA& shear, const Formats& fmt, TableMode table)
+    : sc_module(name), geo_(g), n_(bank), p_(g.d > 0 ? bank : g.Np - 1 - bank) {
+  const int W = fmt.weight_frac_bits, G = fmt.guard_bits;
+  GroupFormat gi{W - G, fmt.stage_bits(), fmt.saturate, false, (1 << fmt.voxel_bits) - 1, fmt.rounding};
+  GroupFormat gj = gi;
+  gj.shift = W;
+  GroupFormat gk = gi;
+  gk.shift = W + G;
+  gk.clamp_to_voxels = true;
+  const std::string base = std::string(this->name());
+  groups_[kI] = std::make_unique<ConvolutionGroup>(base + ".i_group", kI, p_, g, shear, gi, table);
+  groups_[kJ] = std::make_unique<ConvolutionGroup>(base + ".j_group", kJ, p_, g, shear, gj, table);
+  groups_[kK] = std::make_unique<ConvolutionGroup>(base + ".k_group", kK, p_, g, shear, gk, table);
+  SC_HAS_PROCESS(ConvolutionPipeline);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+int ConvolutionPipeline::latency() const {
+  return groups_[kI]->latency() + groups_[kJ]->latency() + groups_[kK]->latency() + 2;
+}
+
+void ConvolutionPipeline::tick() {
+  // The group boundaries are registers: j takes i's output of the last cycle, k j's.
+  const Element j_in = groups_[kI]->output(), k_in = groups_[kJ]->output();
+  const Lateral& in = geo_.d > 0 ? from_right.read() : from_left.read();  // direction selector
+  Lateral out;
+  const ConvolutionGroup* gs[3] = {groups_[kI].get(), groups_[kJ].get(), groups_[kK].get()};
+  groups_[kI]->step(voxel.read(), in.e[kI].data());
+  groups_[kJ]->step(j_in, in.e[kJ].data());
+  groups_[kK]->step(k_in, in.e[kK].data());
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < gs[a]->chain_width(); ++s) out.e[size_t(a)][size_t(s)] = gs[a]->chain_out()[s];
+  lateral.write(out);
+  sample.write(groups_[kK]->output());
+}
+
+}  // namespace ppconv::arch

@@ -1,0 +1,43 @@
+// ppconv — one convolution pipeline (paper sections 4.3-5.2): the i, j and k groups of M
+// multiply-add stages each, fed by its own memory bank, talking only to its left and right
+// neighbours on the ring (the lateral links carry voxels and partial results, Fig. 4, Fig. 5),
+// with the shear DDA that gives each slot its resampling position. The direction selector takes
+// the lateral input from the right neighbour, or from the left one for views traversed in
+// reverse (arch.h).
+#pragma once
+#include <systemc>
+
+#include <memory>
+
+#include "modules/arch.h"
+#include "modules/convolution_group.h"
+#include "modules/sc_types.h"
+#include "modules/shear_dda.h"
+
+namespace ppconv::arch {
+
+class ConvolutionPipeline : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_in<Element> voxel{"voxel"};            // from this pipeline's bank
+  sc_core::sc_in<Lateral> from_right{"from_right"};  // ring neighbours
+  sc_core::sc_in<Lateral> from_left{"from_left"};
+  sc_core::sc_out<Lateral> lateral{"lateral"};
+  sc_core::sc_out<Element> sample{"sample"};         // to the deskew
+
+  ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g, const ShearDDA& shear,
+                      const Formats& fmt, TableMode table = {});
+  int bank() const { return n_; }
+  int virtual_index() const { return p_; }
+  ConvolutionGroup& group(Axis a) { return *groups_[a]; }
+  const ConvolutionGroup& group(Axis a) const { return *groups_[a]; }
+  int latency() const;  // voxel in -> sample out
+
+ private:
+  void tick();
+  const Geometry& geo_;
+  int n_, p_;
+  std::unique_ptr<ConvolutionGroup> groups_[3];
+};
+
+}  // namespace ppconv::arch

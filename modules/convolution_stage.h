@@ -1,0 +1,50 @@
+// ppconv — one multiply-add stage of a 1D convolution group (Fig. 6(d)), with its tap path:
+// the lateral input L_s (the voxel or partial result that came s pipelines over the ring), the
+// folding delays (1 each) and the left-folding delay (V/N_p) on it, and the folding selector that
+// picks the aligned copy (Fig. 8(c)): A - f folding delays, after the left-folding delay when the
+// tap crosses the row's wrap (m + s >= V).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "modules/arch.h"
+#include "modules/delay_line.h"
+
+namespace ppconv::arch {
+
+enum class TapPath : uint8_t { direct, folded, left_folded };
+
+class ConvolutionStage {
+ public:
+  ConvolutionStage(const std::string& name, int s, int A, int left_fold_len)
+      : s_(s), A_(A), fold_(size_t(A) + 1), left_(name + ".left_folding_delay", left_fold_len),
+        left_fold_(size_t(A > 0 ? A : 1)) {}
+  // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
+  // whose own element has skew index m in pipeline p (the selector); `path` reports the choice.
+  Element tap(const Element& lateral, int p, int m, int Np, int V, TapPath* path) {
+    // histories: fold_[x] = L_s(t - x), left_fold_[x] = L_s(t - V/N_p - x)
+    for (size_t x = fold_.size() - 1; x > 0; --x) fold_[x] = fold_[x - 1];
+    fold_[0] = lateral;
+    const Element lf = left_.step(lateral);  // L_s(t - V/N_p)
+    for (size_t x = left_fold_.size() - 1; x > 0; --x) left_fold_[x] = left_fold_[x - 1];
+    left_fold_[0] = lf;
+    const int f = (p + s_) / Np;
+    const int x = A_ - f;
+    if (m + s_ >= V) {
+      *path = TapPath::left_folded;
+      return left_fold_[size_t(x)];
+    }
+    *path = f == 0 ? TapPath::direct : TapPath::folded;
+    return fold_[size_t(x)];
+  }
+  const DelayLine& left_folding_delay() const { return left_; }
+  int index() const { return s_; }
+
+ private:
+  int s_, A_;
+  std::vector<Element> fold_;       // the folding delays, 1 cycle each
+  DelayLine left_;                  // the left-folding delay, V/N_p
+  std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays
+};
+
+}  // namespace ppconv::arch

@@ -1,0 +1,40 @@
+// ppconv — delay lines (Table 3): the j-delay (V/N_p), the k-delay (V^2/N_p), the
+// left-folding delay (V/N_p) and the folding delay (1). A delay line of length n gives at its
+// output what entered n cycles before (n = 0: a wire).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "modules/arch.h"
+
+namespace ppconv::arch {
+
+class DelayLine {
+ public:
+  DelayLine() = default;
+  DelayLine(std::string name, int length) : name_(std::move(name)), buf_(size_t(length)) {}
+  int length() const { return int(buf_.size()); }
+  const std::string& name() const { return name_; }
+  // One clock: returns the element that entered length() cycles ago, takes `in`.
+  Element step(const Element& in) {
+    if (buf_.empty()) return in;
+    Element out = buf_[pos_];
+    buf_[pos_] = in;
+    if (++pos_ == buf_.size()) pos_ = 0;
+    return out;
+  }
+  // The element that will leave at the next step (the line's output register).
+  const Element& head() const { return buf_[pos_]; }
+  void reset() {
+    std::fill(buf_.begin(), buf_.end(), Element{});
+    pos_ = 0;
+  }
+  size_t bits(int value_bits) const { return buf_.size() * size_t(value_bits); }
+
+ private:
+  std::string name_;
+  std::vector<Element> buf_;
+  size_t pos_ = 0;
+};
+
+}  // namespace ppconv::arch

@@ -1,0 +1,31 @@
+// ppconv — the deskew (Fig. 9): the convolution pipelines deliver their samples skewed (pipeline
+// p holds skew index m of its row); the deskew multiplexer routes each to the rendering pipeline
+// of its slot, i mod N_p, so that rendering pipeline n always composites the rays of slots
+// n, n + N_p, ... (one cycle).
+#pragma once
+#include <systemc>
+
+#include "modules/arch.h"
+#include "modules/sc_types.h"
+
+namespace ppconv::arch {
+
+class Deskew : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  sc_core::sc_vector<sc_core::sc_in<Element>> in{"in"};     // by convolution pipeline (bank)
+  sc_core::sc_vector<sc_core::sc_out<Element>> out{"out"};  // by rendering pipeline
+
+  Deskew(sc_core::sc_module_name name, const Geometry& g);
+
+ private:
+  void tick();
+  const Geometry& geo_;
+};
+
+// An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).
+inline bool sample_enabled(const Geometry& g, const Element& e) {
+  return e.ei && e.ej && e.ek && e.si >= 0 && e.si < g.N[kI] && e.sj >= 0 && e.sj < g.N[kJ];
+}
+
+}  // namespace ppconv::arch

@@ -1,0 +1,42 @@
+// ppconv — the payloads of the SystemC signals between blocks, with what sc_signal needs
+// (==, <<, sc_trace).
+#pragma once
+#include <systemc>
+
+#include <array>
+#include <ostream>
+
+#include "modules/arch.h"
+
+namespace ppconv::arch {
+
+// The lateral link of one pipeline: the chain values it passes to its neighbour, per group.
+constexpr int kMaxLateral = 8;  // M - 1 <= 8 at the cycle level
+struct Lateral {
+  std::array<std::array<Element, kMaxLateral>, 3> e{};
+  bool operator==(const Lateral& o) const { return e == o.e; }
+};
+
+// A memory request of the address generator to one bank: the index to read (equation 11) and
+// the coordinates of the voxel, which travel with the data as its sheared position.
+struct BankRequest {
+  bool read = false;
+  int64_t index = 0;
+  Element coords;
+  bool operator==(const BankRequest& o) const { return read == o.read && index == o.index && coords == o.coords; }
+};
+
+inline std::ostream& operator<<(std::ostream& os, const Element& e) {
+  return os << "{v=" << e.v << " slot=(" << e.si << "," << e.sj << "," << e.sk << ")}";
+}
+inline std::ostream& operator<<(std::ostream& os, const Lateral&) { return os << "{lateral}"; }
+inline std::ostream& operator<<(std::ostream& os, const BankRequest& r) { return os << "{read=" << r.read << " index=" << r.index << "}"; }
+inline void sc_trace(sc_core::sc_trace_file* tf, const Element& e, const std::string& n) {
+  sc_core::sc_trace(tf, e.v, n + ".v");
+}
+inline void sc_trace(sc_core::sc_trace_file*, const Lateral&, const std::string&) {}
+inline void sc_trace(sc_core::sc_trace_file* tf, const BankRequest& r, const std::string& n) {
+  sc_core::sc_trace(tf, r.index, n + ".index");
+}
+
+}  // namespace ppconv::arch

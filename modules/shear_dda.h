@@ -1,0 +1,46 @@
+// ppconv — the shear block (paper section 5.2): per pipeline it generates the resampling
+// position (the ray a voxel slot serves, and the weight phase) and the sheared position of each
+// voxel with DDAs: per slice the host loads the DDA constants (format.h step 2); along a row the
+// DDA of pipeline p steps by N_p slots per cycle with one add (T += N_p D), no multiply.
+// The weight generator turns a phase into the M stage weights (format.h step 3).
+#pragma once
+#include <vector>
+
+#include "golden/dda.h"
+#include "golden/kernel.h"
+#include "modules/arch.h"
+
+namespace ppconv::arch {
+
+struct SlotInfo {
+  int slot = 0;        // real slot along the axis
+  int64_t ray = 0;     // base-plane ray (u or w)
+  bool enabled = false;
+  int phase = 0;
+};
+
+class ShearDDA {
+ public:
+  ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz);
+  // The slot's ray and phase on slice k (k clamped into the volume for padding and preamble).
+  SlotInfo slot(Axis axis, int slot, int k) const;
+  // The incremental form the hardware uses: the DDA value of slot n + N_p from that of slot n.
+  int64_t dda_value(Axis axis, int slot, int k) const;
+  int64_t dda_step(int k) const { return int64_t(geo_.Np) * dda_[clamp_k(k)].D; }
+  // Stage weights (M values, real tap order) for a phase on slice k; the k-sample's phase is
+  // fixed (k_phase).
+  const int* weights(int phase, int k) const;
+  int k_phase() const { return kphase_; }
+  int clamp_k(int k) const { return k < 0 ? 0 : (k >= geo_.N[kK] ? geo_.N[kK] - 1 : k); }
+
+ private:
+  const Geometry& geo_;
+  Kernel kernel_;
+  int P_ = 8, W_ = 10, kphase_ = 0;
+  std::vector<SliceDDA> dda_;
+  // weights: [slice or 0][phase][l]
+  std::vector<std::vector<int>> wtab_;
+  bool per_slice_ = false;
+};
+
+}  // namespace ppconv::arch
