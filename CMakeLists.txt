@@ -47,6 +47,25 @@ target_compile_definitions(ppconv_golden PUBLIC
 target_link_libraries(ppconv_golden PUBLIC
   OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads)
 
+# ------------------------------------------------ SystemC architecture model
+# Debian's libsystemc-dev ships pkg-config files, no CMake package.
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+add_library(ppconv_arch STATIC
+  modules/arch.cpp
+  modules/shear_dda.cpp
+  modules/convolution_group.cpp
+  modules/convolution_pipeline.cpp
+  modules/address_generator.cpp
+  modules/memory_bank.cpp
+  modules/deskew.cpp
+  modules/compositor.cpp
+  modules/top.cpp
+  testbench/sim/cycle_level.cpp
+)
+target_include_directories(ppconv_arch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
+target_compile_options(ppconv_arch PRIVATE ${PPCONV_WARNINGS})
+target_link_libraries(ppconv_arch PUBLIC ppconv_golden PkgConfig::SYSTEMC)
+
 # ------------------------------------------------- VolPack (comparison only)
 add_library(ppconv_volpack STATIC testbench/volpack/volpack_ref.cpp)
 target_include_directories(ppconv_volpack PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/testbench ${VOLPACK_INCLUDE_DIR})
@@ -56,7 +75,7 @@ target_link_libraries(ppconv_volpack PUBLIC ppconv_golden ${VOLPACK_LIBRARY} m)
 # ------------------------------------------------------------------ the CLI
 add_executable(ppconv testbench/cli/main.cpp)
 target_compile_options(ppconv PRIVATE ${PPCONV_WARNINGS})
-target_link_libraries(ppconv PRIVATE ppconv_golden ppconv_volpack CLI11::CLI11)
+target_link_libraries(ppconv PRIVATE ppconv_golden ppconv_arch ppconv_volpack CLI11::CLI11)
 
 # --------------------------------------------------------------- benchmark
 # A benchmark measures speed; it is not a test (README "Performance").

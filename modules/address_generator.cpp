@@ -16,6 +16,7 @@ BankRequest address_of(const Geometry& g, long t, int p) {
   e.vi = int16_t(vi);
   e.vr = int16_t(row);
   e.vk = int16_t(k);
+  e.live = true;
   e.valid = t >= 0 && uint64_t(t) < g.read_cycles();
   if (e.valid) {
     e.id = int32_t(t * g.Np + p);

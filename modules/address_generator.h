@@ -1,7 +1,7 @@
 // ppconv — the address generator (Fig. 9 "Address Gen", Fig. 3, equation 8): steps i by N_p
 // from (0, 0, 0), then j, then k, to (V-1, V-1, V-1); each cycle it sends every bank the
 // internal index of equation 11 and the voxel's coordinates. V^3/N_p read cycles a frame,
-// after a preamble of -off_v slices without reads (the chains of the first slots start there)
+// after a preamble (-off_vk slices and -off_v rows) without reads (the chains of the first slots start there)
 // and followed by the pipeline's drain.
 #pragma once
 #include <systemc>

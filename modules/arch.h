@@ -41,7 +41,8 @@ struct Geometry {
   int d = 1;                // +1, or -1 when k runs against storage z (mirrored)
   int c0 = 0;               // rotation offset of the virtual stream
   int off = 0;              // first tap offset of the kernel (real)
-  int off_v = 0;            // first tap offset in stream order
+  int off_v = 0;            // first tap offset in stream order along i and j
+  int off_vk = 0;           // ... along k (slices always run forward: off)
   int A = 1;                // folds of the worst pipeline: ceil((M-1)/N_p)
   int cycles_per_row = 1;   // V / N_p
   long cycles_per_slice = 1;  // V^2 / N_p
@@ -54,8 +55,9 @@ struct Geometry {
   int rot(int r, int k) const { return mod(long(r) + k + c0, V); }
   // virtual <-> real along i and j (k is never reversed in time)
   int real(int v) const { return d > 0 ? v : V - 1 - v; }
-  // real tap index of stage s
-  int tap_of_stage(int s) const { return d > 0 ? s : M - 1 - s; }
+  // real tap index of stage s of a group (k is never reversed)
+  int tap_of_stage(int s, int axis) const { return d > 0 || axis == kK ? s : M - 1 - s; }
+  int off_stream(int axis) const { return axis == kK ? off_vk : off_v; }
   // real slot from a virtual slot index (in [0, V))
   int real_slot(int vslot) const { return d > 0 ? vslot : V - 1 - vslot; }
   // storage coordinates (object x, y, z in the V^3 cube) of sheared (i, j, k) in [0, V)^3
@@ -72,7 +74,9 @@ struct Geometry {
   }
   int bank_of_pipe(int p) const { return d > 0 ? p : Np - 1 - p; }
   uint64_t read_cycles() const { return uint64_t(V) * V * V / Np; }
-  long preamble_cycles() const { return preamble_slices * cycles_per_slice; }
+  // The chain of slot (i, 0, 0) starts -off_vk slices and -off_v rows before the frame's first
+  // read: its own element is the b of row 0 in slice -1, whose j-chain started in slice -2.
+  long preamble_cycles() const { return long(-off_vk) * cycles_per_slice + long(-off_v) * cycles_per_row; }
 };
 
 Geometry make_geometry(const Config& cfg, const Factorization& fz);
@@ -83,6 +87,7 @@ Geometry make_geometry(const Config& cfg, const Factorization& fz);
 struct Element {
   int64_t v = 0;      // value: voxel, a, b or s
   bool valid = false; // from a real read (not preamble or drain): "-" in Tables 1 and 2
+  bool live = false;  // on the stream (the address generator's, preamble and drain included)
   int32_t id = -1;    // tag of the voxel read that started it (Table 3 tracking)
   int32_t m = 0;      // skew index of the chain's own element
   int16_t vi = 0, vr = 0, vk = 0;  // virtual coordinates (after a group: of its slot)
@@ -91,7 +96,7 @@ struct Element {
   int32_t u = 0, w = 0;            // base-plane ray of the i and j slots
   bool ei = false, ej = false, ek = false;  // slot enabled along i, j; k in range
   bool operator==(const Element& o) const {
-    return v == o.v && valid == o.valid && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk &&
+    return v == o.v && valid == o.valid && live == o.live && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk &&
            si == o.si && sj == o.sj && sk == o.sk && ph == o.ph && u == o.u && w == o.w && ei == o.ei && ej == o.ej && ek == o.ek;
   }
 };

@@ -33,7 +33,7 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       c.vi = int16_t(vslot);
       c.si = int16_t(s.slot);
       c.u = int32_t(s.ray);
-      c.ei = s.enabled;
+      c.ei = s.enabled && own.live;
       c.ph = int16_t(s.phase);
       break;
     }
@@ -45,14 +45,14 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       c.vk = int16_t(kk);
       c.sj = int16_t(s.slot);
       c.w = int32_t(s.ray);
-      c.ej = s.enabled;
+      c.ej = s.enabled && own.live;
       c.ph = int16_t(s.phase);
       break;
     }
     case kK: {
-      const int vslot = own.vk - g.off_v;
+      const int vslot = own.vk - g.off_vk;
       c.vk = c.sk = int16_t(vslot);
-      c.ek = vslot >= 0 && vslot < g.N[kK];
+      c.ek = own.live && vslot >= 0 && vslot < g.N[kK];
       c.ph = int16_t(shear_.k_phase());
       break;
     }
@@ -67,7 +67,7 @@ int64_t ConvolutionGroup::weight(const Element& c, int s) const {
     return w;
   }
   const Geometry& g = geo_;
-  const int l = g.tap_of_stage(s);
+  const int l = g.tap_of_stage(s, axis_);
   const int slot = axis_ == kI ? c.si : axis_ == kJ ? c.sj : c.sk;
   const int pos = slot + g.off + l;
   if (pos < 0 || pos >= g.N[axis_]) return 0;  // taps outside the volume read 0
@@ -93,7 +93,7 @@ static void take_tags(Element* c, const Element& t, Axis axis) {
 
 const Element& ConvolutionGroup::step(const Element& own, const Element* chain_in) {
   const Geometry& g = geo_;
-  const int M = g.M, sc = -g.off_v;
+  const int M = g.M, sc = -g.off_stream(axis_);
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
   for (int s = 1; s < M; ++s) lat_[size_t(s)] = chain_in[s - 1];
   // Own element through A folding delays: W0-D.

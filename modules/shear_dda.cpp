@@ -4,7 +4,7 @@ namespace ppconv::arch {
 
 ShearDDA::ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz)
     : geo_(g), kernel_(cfg.kernel), P_(cfg.fmt.phase_bits), W_(cfg.fmt.weight_frac_bits) {
-  kphase_ = k_phase(kernel_, P_);
+  kphase_ = ppconv::k_phase(kernel_, P_);
   for (int k = 0; k < g.N[kK]; ++k) dda_.push_back(slice_dda(fz, kernel_, cfg.fmt.dda_frac_bits, k));
   per_slice_ = kernel_.antialiasing();
   const int tables = per_slice_ ? g.N[kK] : 1;

@@ -5,15 +5,29 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "golden/error.h"
 #include "io/image_io.h"
 
 namespace ppconv {
 
-const std::vector<std::string>& available_levels() {
-  static const std::vector<std::string> levels = {"golden-float", "golden-fixed", "raycast"};
+namespace {
+std::vector<std::string>& level_names() {
+  static std::vector<std::string> levels = {"golden-float", "golden-fixed", "raycast"};
   return levels;
+}
+std::map<std::string, LevelFn>& level_fns() {
+  static std::map<std::string, LevelFn> fns;
+  return fns;
+}
+}  // namespace
+
+const std::vector<std::string>& available_levels() { return level_names(); }
+
+void register_level(const std::string& name, LevelFn fn) {
+  if (!level_fns().count(name)) level_names().push_back(name);
+  level_fns()[name] = std::move(fn);
 }
 
 Prepared prepare(const Scene& scene) {
@@ -51,10 +65,15 @@ RenderRun render_level(const Prepared& p, const std::string& level, bool compare
     r.final_image = warp_to_final(r.baseplane, p.fz, s.view.image_w, s.view.image_h);
   } else if (level == "raycast") {
     r.final_image = raycast(p.volume, p.fz, s.transfer, s.render, s.view.image_w, s.view.image_h, &r.samples, threads);
+  } else if (level_fns().count(level)) {
+    RenderRun sub = level_fns()[level](p);
+    sub.level = level;
+    r = std::move(sub);
+    if (r.final_image.width == 0) r.final_image = warp_to_final(r.baseplane, p.fz, s.view.image_w, s.view.image_h);
   } else {
     throw InputError("--level", "level", "unknown or unavailable level '" + level + "'");
   }
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.wall_s == 0) r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (compare) {
     if (level == "golden-float") {
       r.vs_float = compare_images(r.final_image, r.final_image);
@@ -113,10 +132,10 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
       {"bank_words", V * V * V / Np},
       {"banks", Np},
   };
-  j["cycles"] = nullptr;
+  j["cycles"] = r.cycles ? json(*r.cycles) : json(nullptr);
   j["frame_cycles_budget"] = c.frame_reads();
   j["wall_s"] = r.wall_s;
-  j["cycles_per_s"] = nullptr;
+  j["cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
   j["samples"] = r.samples;
   j["samples_per_s"] = r.wall_s > 0 ? double(r.samples) / r.wall_s : 0.0;
   j["peak_rss_bytes"] = peak_rss_bytes();
@@ -127,6 +146,8 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
   } else {
     j["error_vs_golden_float"] = nullptr;
   }
+  for (auto& [k, v] : r.extra.items()) j[k] = v;
+  if (r.failure) j["failure"] = *r.failure;
   return j;
 }
 

@@ -1,6 +1,7 @@
 // ppconv — the front door every model level shares: scene -> elaborated configuration ->
 // render at a level -> outputs (final.exr, baseplane.exr, final.png, report.json).
 #pragma once
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,11 +31,18 @@ Prepared prepare(const Scene& scene);
 
 struct RenderRun {
   std::string level;
+  std::optional<long> cycles;          // simulated cycles (tlm, cycle, rtl)
+  nlohmann::json extra = nlohmann::json::object();  // level-specific report fields (merged)
+  std::optional<std::string> failure;  // a cross-check mismatch: the run failed
   Image baseplane, final_image;
   uint64_t samples = 0;
   double wall_s = 0;
   std::optional<ImageError> vs_float;  // final image against golden-float's
 };
+
+// Levels beyond the golden ones register themselves (the SystemC levels, from ppconv_arch).
+using LevelFn = std::function<RenderRun(const Prepared&)>;
+void register_level(const std::string& name, LevelFn fn);
 
 // Renders at `level` (one of available_levels()). compare: also render golden-float and fill
 // vs_float. threads = 0: all cores (the golden levels).

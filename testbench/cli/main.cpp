@@ -8,6 +8,7 @@
 #include "golden/error.h"
 #include "io/image_io.h"
 #include "render.h"
+#include "sim/cycle_level.h"
 
 namespace {
 
@@ -32,11 +33,16 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
                  p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
   const RenderRun r = render_level(p, level, true, threads);
   write_outputs(p, r, out);
+  if (r.failure) {
+    std::printf("FAIL: %s\n", r.failure->c_str());
+    return 1;
+  }
   if (!quiet) {
     std::printf("level         %s\n", level.c_str());
     std::printf("scene         %s\n", scene.file.c_str());
     std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
                 p.fz.perspective ? "perspective" : "parallel");
+    if (r.cycles) std::printf("cycles        %ld (%.2f M cycles/s)\n", *r.cycles, r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0);
     std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
                 r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
     if (r.vs_float)
@@ -102,6 +108,7 @@ int main(int argc, char** argv) {
   compare->add_option("--max-rmse", max_rmse, "exit 1 when the RMSE is above this");
   compare->add_flag("--json", json, "print a JSON object {max_abs, rmse, psnr_db}");
 
+  ppconv::register_arch_levels();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,28 @@
+#include "modules/compositor.h"
+
+#include "modules/deskew.h"
+
+namespace ppconv::arch {
+
+Compositor::Compositor(sc_core::sc_module_name name, const Geometry& g, const Formats& fmt, const TransferFunction& tf,
+                       int base_w, int base_h)
+    : sc_module(name), geo_(g), buf_(fmt, tf, base_w, base_h) {
+  lane.init(g.Np);
+  SC_HAS_PROCESS(Compositor);
+  SC_METHOD(tick);
+  sensitive << clk.pos();
+  dont_initialize();
+}
+
+void Compositor::tick() {
+  for (int n = 0; n < geo_.Np; ++n) {
+    const Element& e = lane[size_t(n)].read();
+    if (!sample_enabled(geo_, e)) continue;
+    buf_.composite(e.u, e.w, int(e.v));
+    ++samples_;
+    last_ = cycle_;
+  }
+  ++cycle_;
+}
+
+}  // namespace ppconv::arch

@@ -1,0 +1,58 @@
+#include "modules/top.h"
+
+#include "golden/error.h"
+
+namespace ppconv::arch {
+
+Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table)
+    : sc_module(name), clk("clk", sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS)), geo(make_geometry(p.cfg, p.fz)) {
+  const int Np = geo.Np;
+  if (geo.M - 1 > kMaxLateral)
+    throw InputError(p.scene.file, "kernel.name",
+                     "M = " + std::to_string(geo.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral + 1) + " taps");
+  shear = std::make_unique<ShearDDA>(geo, p.cfg, p.fz);
+  address_generator = std::make_unique<AddressGenerator>("address_generator", geo);
+  bank.init(Np, [&](const char* n, size_t i) { return new MemoryBank(n, int(i), geo); });
+  pipe.init(Np, [&](const char* n, size_t i) {
+    return new ConvolutionPipeline(n, int(i), geo, *shear, p.cfg.fmt, table);
+  });
+  deskew = std::make_unique<Deskew>("deskew", geo);
+  compositor = std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h);
+  req.init(Np);
+  voxel.init(Np);
+  lateral.init(Np);
+  sample.init(Np);
+  lane.init(Np);
+
+  address_generator->clk(clk);
+  deskew->clk(clk);
+  compositor->clk(clk);
+  for (int n = 0; n < Np; ++n) {
+    address_generator->req[size_t(n)](req[size_t(n)]);
+    bank[size_t(n)].clk(clk);
+    bank[size_t(n)].req(req[size_t(n)]);
+    bank[size_t(n)].data(voxel[size_t(n)]);
+    auto& pp = pipe[size_t(n)];
+    pp.clk(clk);
+    pp.voxel(voxel[size_t(n)]);
+    const int right = (n + 1) % Np, left = (n + Np - 1) % Np;  // a ring: neighbours only
+    pp.from_right(lateral[size_t(right)]);
+    pp.from_left(lateral[size_t(left)]);
+    ring_.emplace_back(right, left);
+    pp.lateral(lateral[size_t(n)]);
+    pp.sample(sample[size_t(n)]);
+    deskew->in[size_t(n)](sample[size_t(n)]);
+    deskew->out[size_t(n)](lane[size_t(n)]);
+    compositor->lane[size_t(n)](lane[size_t(n)]);
+  }
+  std::vector<MemoryBank*> banks;
+  for (auto& b : bank) banks.push_back(&b);
+  MemoryBank::load(banks, geo, p.volume);
+}
+
+long Top::frame_cycles_bound() const {
+  // request -> bank data (1) -> pipeline (latency) -> sample register -> deskew (1) -> compositor (1)
+  return geo.preamble_cycles() + long(geo.read_cycles()) + 2 + pipe[0].latency() + 4;
+}
+
+}  // namespace ppconv::arch
