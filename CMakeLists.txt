@@ -61,6 +61,7 @@ add_library(ppconv_arch STATIC
   modules/compositor.cpp
   modules/top.cpp
   testbench/sim/cycle_level.cpp
+  testbench/sim/tables.cpp
 )
 target_include_directories(ppconv_arch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_arch PRIVATE ${PPCONV_WARNINGS})

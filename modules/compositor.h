@@ -18,7 +18,7 @@ class Compositor : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_in<Element>> lane{"lane"};
 
   Compositor(sc_core::sc_module_name name, const Geometry& g, const Formats& fmt, const TransferFunction& tf,
-             int base_w, int base_h);
+             int base_w, int base_h, bool enabled = true);
   const FixedCompositor& baseplane() const { return buf_; }
   uint64_t samples() const { return samples_; }
   long last_cycle() const { return last_; }
@@ -27,6 +27,8 @@ class Compositor : public sc_core::sc_module {
   void tick();
   const Geometry& geo_;
   FixedCompositor buf_;
+  bool enabled_ = true;  // off in table mode, where the partial sums are identifiers
+  int vmax_ = 255;
   uint64_t samples_ = 0;
   long cycle_ = 0, last_ = -1;
 };

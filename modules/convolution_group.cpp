@@ -9,7 +9,7 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
     : name_(name), axis_(axis), p_(pipe), geo_(g), shear_(shear), fmt_(fmt), table_(table) {
   const int M = g.M;
   own_fold_ = DelayLine(name + ".folding_delay", g.A);
-  lat_.assign(size_t(M), Element{});
+  lat_.assign(size_t(M) + 1, Element{});  // L_1 .. L_M (L_M: position only)
   for (int s = 0; s < M; ++s) stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.cycles_per_row);
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
   for (int s = 0; s + 1 < M; ++s)
@@ -17,7 +17,7 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
   P_.assign(size_t(M), Element{});
   tap_.assign(size_t(M), Element{});
   path_.assign(size_t(M), TapPath::direct);
-  chain_out_.assign(size_t(std::max(M - 1, 1)), Element{});
+  chain_out_.assign(size_t(M), Element{});
 }
 
 int ConvolutionGroup::latency() const { return geo_.A + (geo_.M - 1) * int(1 + period()) + 1; }
@@ -95,7 +95,8 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
   const Geometry& g = geo_;
   const int M = g.M, sc = -g.off_stream(axis_);
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
-  for (int s = 1; s < M; ++s) lat_[size_t(s)] = chain_in[s - 1];
+  last_pos_ = lat_[size_t(M)];  // L_M of the last cycle: the position one hop past stage M-1
+  for (int s = 1; s <= M; ++s) lat_[size_t(s)] = chain_in[s - 1];
   // Own element through A folding delays: W0-D.
   const Element own_d = own_fold_.step(own);  // own(t - A)
 
@@ -105,6 +106,7 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
   {
     Element c = start_chain(own_d);
     if (sc == 0) take_tags(&c, own_d, axis_);
+    chain0_ = c;
     c.v = weight(c, 0) * own_d.v;
     newP[0] = c;
     next[0] = own_d;
@@ -129,11 +131,9 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
   for (int s = 0; s < M; ++s) P_[size_t(s)] = newP[s];
   own_d_ = own_d;
   out_ = P_[size_t(M - 1)];
-  // Publish for the left neighbour: own, L_1 .. L_{M-2}.
-  if (M > 1) {
-    chain_out_[0] = own;
-    for (int s = 1; s + 1 < M; ++s) chain_out_[size_t(s)] = lat_[size_t(s)];
-  }
+  // Publish for the left neighbour: own, L_1 .. L_{M-1}.
+  chain_out_[0] = own;
+  for (int s = 1; s < M; ++s) chain_out_[size_t(s)] = lat_[size_t(s)];
   return out_;
 }
 

@@ -40,13 +40,17 @@ class ConvolutionGroup {
   // the previous group); chain_in[s-1] = L_s, the neighbour's chain from the last cycle. Returns
   // the group's output register (valid one full group latency after its own element).
   const Element& step(const Element& own, const Element* chain_in);
-  // What this pipeline publishes to its left neighbour for the next cycle: own, L_1 .. L_{M-2}.
+  // What this pipeline publishes to its left neighbour for the next cycle: own, L_1 .. L_{M-1}.
   const Element* chain_out() const { return chain_out_.data(); }
-  int chain_width() const { return geo_.M > 1 ? geo_.M - 1 : 0; }
+  int chain_width() const { return geo_.M; }
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }       // W0-D
   const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (before rounding)
   const Element& tap(int s) const { return tap_[size_t(s)]; }    // the operand of stage s (W{s-1}-a,b)
+  // The chain entering stage 0 this cycle (its resampling position: W0-A) and the sheared
+  // position after the last stage (W{M-1}-b: the position chain runs one hop past the taps).
+  const Element& chain0() const { return chain0_; }
+  const Element& last_position() const { return last_pos_; }
   TapPath tap_path(int s) const { return path_[size_t(s)]; }
   const Element& output() const { return out_; }
   const DelayLine& stage_delay(int s) const { return pdelay_[size_t(s)]; }  // after stage s
@@ -74,7 +78,7 @@ class ConvolutionGroup {
   std::vector<Element> P_, tap_;
   std::vector<TapPath> path_;
   std::vector<Element> chain_out_;
-  Element out_;
+  Element out_, chain0_, last_pos_;
 };
 
 }  // namespace ppconv::arch

@@ -38,6 +38,8 @@ class ConvolutionStage {
     return fold_[size_t(x)];
   }
   const DelayLine& left_folding_delay() const { return left_; }
+  // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
+  const Element& fold(int x) const { return fold_[size_t(x)]; }
   int index() const { return s_; }
 
  private:

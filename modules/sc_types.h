@@ -11,7 +11,7 @@
 namespace ppconv::arch {
 
 // The lateral link of one pipeline: the chain values it passes to its neighbour, per group.
-constexpr int kMaxLateral = 8;  // M - 1 <= 8 at the cycle level
+constexpr int kMaxLateral = 9;  // M <= 9 at the cycle level
 struct Lateral {
   std::array<std::array<Element, kMaxLateral>, 3> e{};
   bool operator==(const Lateral& o) const { return e == o.e; }

@@ -7,9 +7,9 @@ namespace ppconv::arch {
 Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table)
     : sc_module(name), clk("clk", sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS)), geo(make_geometry(p.cfg, p.fz)) {
   const int Np = geo.Np;
-  if (geo.M - 1 > kMaxLateral)
+  if (geo.M > kMaxLateral)
     throw InputError(p.scene.file, "kernel.name",
-                     "M = " + std::to_string(geo.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral + 1) + " taps");
+                     "M = " + std::to_string(geo.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral) + " taps");
   shear = std::make_unique<ShearDDA>(geo, p.cfg, p.fz);
   address_generator = std::make_unique<AddressGenerator>("address_generator", geo);
   bank.init(Np, [&](const char* n, size_t i) { return new MemoryBank(n, int(i), geo); });
@@ -17,7 +17,7 @@ Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table)
     return new ConvolutionPipeline(n, int(i), geo, *shear, p.cfg.fmt, table);
   });
   deskew = std::make_unique<Deskew>("deskew", geo);
-  compositor = std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h);
+  compositor = std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h, !table.on);
   req.init(Np);
   voxel.init(Np);
   lateral.init(Np);

@@ -137,6 +137,7 @@ struct WaveWriter::Backend {
   // FST
   void* fst = nullptr;
   std::vector<fstHandle> fh;  // per handle
+  fstHandle placeholder = 0;  // the variable of an FST without signals (0: none)
 
   void flush() {
     if (!f || buf.empty()) return;
@@ -371,6 +372,10 @@ void WaveWriter::begin_dump() {
       }
     };
     emit(root);
+    // An FST without variables cannot be opened (by GTKWave or fstReaderOpen): say so instead.
+    if (decls_.empty())
+      b.placeholder = fstWriterCreateVar(b.fst, FST_VT_VCD_WIRE, FST_VD_IMPLICIT, 1,
+                                         "ppconv_no_signals", 0);
   }
 }
 
@@ -436,6 +441,7 @@ void WaveWriter::write_initial(uint64_t cycle) {
     s.dirty = false;
   }
   if (format_ == Format::vcd) be_->buf += "$end\n";
+  if (be_->placeholder) fstWriterEmitValueChange32(be_->fst, be_->placeholder, 1, 0);
   dirty_.clear();
   initial_done_ = true;
 }

@@ -26,6 +26,8 @@
 //   add_int signed, bits > 1      -> the name itself          (VCD integer N, FST integer N)
 //   add_real                      -> the name itself          (VCD real 64, FST real)
 // GTKWave shows integer variables as signed decimal and wires in hex (binary for 1 bit).
+// An FST cannot hold zero variables (readers refuse it): one without signals (e.g. a scope filter
+// that matches nothing) holds a single constant 1-bit "ppconv_no_signals" instead.
 #pragma once
 
 #include <cstdint>

@@ -9,6 +9,7 @@
 #include "io/image_io.h"
 #include "render.h"
 #include "sim/cycle_level.h"
+#include "sim/tables.h"
 
 namespace {
 
@@ -109,6 +110,16 @@ int main(int argc, char** argv) {
   compare->add_flag("--json", json, "print a JSON object {max_abs, rmse, psnr_db}");
 
   ppconv::register_arch_levels();
+  auto* table = app.add_subcommand("table", "Reproduce the paper's Table N (1-4) from simulation");
+  int table_n = 0, tV = 0, tNp = 0;
+  double tm = 8.0;
+  bool table_json = false;
+  table->add_option("N", table_n, "table number: 1, 2, 3 or 4")->required()->check(CLI::Range(1, 4));
+  table->add_flag("--json", table_json, "print JSON (SPEC section 7 shapes)");
+  table->add_option("--V", tV, "Table 3: measure one configuration (with --Np)");
+  table->add_option("--Np", tNp, "Table 3: measure one configuration (with --V)");
+  table->add_option("--memory-cycle-ns", tm, "Table 4: T_m")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -123,6 +134,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*compare) return cmd_compare(ia, ib, max_rmse, json);
+    if (*table) {
+      if ((tV > 0) != (tNp > 0)) throw ppconv::InputError("--V", "--Np", "Table 3 needs both --V and --Np");
+      if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024))
+        throw ppconv::InputError("--V", "--Np", "N_p must divide V (V <= 1024)");
+      nlohmann::json t = table_n == 1   ? ppconv::table1()
+                         : table_n == 2 ? ppconv::table2()
+                         : table_n == 3 ? ppconv::table3(tV, tNp)
+                                        : ppconv::table4(tm);
+      if (table_json) std::printf("%s\n", t.dump(1).c_str());
+      else std::printf("%s", ppconv::format_table(table_n, t).c_str());
+      return 0;
+    }
   } catch (const ppconv::InputError& e) {
     std::fprintf(stderr, "ppconv: error: %s\n", e.what());
     return 2;

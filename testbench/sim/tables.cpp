@@ -1,0 +1,362 @@
+#include "sim/tables.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "modules/top.h"
+#include "render.h"
+
+namespace ppconv {
+namespace {
+
+using namespace arch;
+using nlohmann::json;
+
+// A scene for the architecture alone: a V^3 volume, parallel view along +z (i = x, j = y,
+// k = z, no mirror), the given kernel and N_p.
+Prepared arch_scene(int V, int Np, const std::string& kernel) {
+  const std::string side = std::to_string(V);
+  Scene s = load_scene("builtin:sphere256", {"volume.name=cube", "volume.size=" + side, "view.yaw=0", "view.pitch=0",
+                                             "view.image=[16,16]", "kernel.name=" + kernel,
+                                             "hardware.pipelines=" + std::to_string(Np)});
+  return prepare(s);
+}
+
+// Samples every register the tables read, once a cycle on the falling edge (after the
+// pipelines' rising-edge update).
+class Recorder : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  std::function<void(long)> on_cycle;
+  explicit Recorder(sc_core::sc_module_name n) : sc_module(n) {
+    SC_HAS_PROCESS(Recorder);
+    SC_METHOD(tick);
+    sensitive << clk.neg();
+    dont_initialize();
+  }
+
+ private:
+  void tick() {
+    if (on_cycle) on_cycle(cycle_);
+    ++cycle_;
+  }
+  long cycle_ = 0;
+};
+
+std::string coords(const Geometry& g, const Element& e, const char* mark) {
+  std::ostringstream os;
+  os << g.real(e.vi) << mark << g.real(e.vr) << mark << e.vk << mark;
+  return os.str();
+}
+
+std::string voxel_name(int id) {  // id = 1 + i + 4j + 16k
+  const int x = id - 1;
+  return "v" + std::to_string(x % 4) + std::to_string((x / 4) % 4) + std::to_string(x / 16);
+}
+
+struct Snapshot {
+  std::vector<Element> D;                    // W0-D per pipe
+  std::vector<std::array<Element, 3>> P;     // W{s}-c per pipe
+  std::vector<Element> A0;                   // chain entering stage 0 (W0-A)
+  std::vector<std::array<Element, 4>> tap;   // operand of stage s (1..3; 3 = position only)
+};
+
+std::vector<Snapshot> record_table_run(int cycles, Geometry* geo_out) {
+  Prepared p = arch_scene(4, 4, "lagrange3");
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) p.volume.at(x, y, z) = uint16_t(1 + x + 4 * y + 16 * z);
+  Top top("top", p, TableMode{true, 128});
+  *geo_out = top.geo;
+  Recorder rec("recorder");
+  rec.clk(top.clk);
+  std::vector<Snapshot> snaps;
+  rec.on_cycle = [&](long) {
+    Snapshot s;
+    for (int n = 0; n < 4; ++n) {
+      const ConvolutionGroup& g = top.pipe[size_t(n)].group(kI);
+      s.D.push_back(g.own_delayed());
+      s.P.push_back({g.partial(0), g.partial(1), g.partial(2)});
+      s.A0.push_back(g.chain0());
+      s.tap.push_back({Element{}, g.tap(1), g.tap(2), g.last_position()});
+    }
+    snaps.push_back(std::move(s));
+  };
+  sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * cycles, sc_core::SC_NS));
+  return snaps;
+}
+
+// The cycle at which W0-D of pipe 0 first holds a read voxel: time 1.
+size_t time_one(const std::vector<Snapshot>& snaps) {
+  for (size_t c = 0; c < snaps.size(); ++c)
+    if (snaps[c].D[0].valid) return c;
+  throw std::runtime_error("no voxel reached W0-D");
+}
+
+}  // namespace
+
+json in_child(const std::function<json()>& f) {
+  if (std::getenv("PPCONV_NO_FORK")) return f();  // debugging: one simulation, in this process
+  std::fflush(stdout);
+  std::fflush(stderr);
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe() failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork() failed");
+  if (pid == 0) {
+    close(fds[0]);
+    int rc = 0;
+    std::string out;
+    try {
+      out = f().dump();
+    } catch (const std::exception& e) {
+      out = json{{"error", e.what()}}.dump();
+      rc = 3;
+    } catch (...) {
+      out = json{{"error", "unknown exception in the simulation"}}.dump();
+      rc = 3;
+    }
+    size_t off = 0;
+    while (off < out.size()) {
+      const ssize_t n = write(fds[1], out.data() + off, out.size() - off);
+      if (n <= 0) break;
+      off += size_t(n);
+    }
+    close(fds[1]);
+    _exit(rc);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[65536];
+  ssize_t n;
+  while ((n = read(fds[0], buf, sizeof buf)) > 0) text.append(buf, size_t(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (text.empty()) throw std::runtime_error("simulation child process failed");
+  json j = json::parse(text);
+  if (j.is_object() && j.contains("error")) throw std::runtime_error(j["error"].get<std::string>());
+  return j;
+}
+
+json table1() {
+  return in_child([] {
+    Geometry g;
+    const auto snaps = record_table_run(40, &g);
+    const size_t t1 = time_one(snaps);
+    json rows = json::array();
+    for (int time = 1; time <= 5; ++time) {
+      const Snapshot& now = snaps[t1 + size_t(time) - 1];
+      const Snapshot& before = snaps[t1 + size_t(time) - 2];  // registers written in the last cycle
+      for (int pipe = 0; pipe < 4; ++pipe) {
+        const Element& d = now.D[size_t(pipe)];
+        rows.push_back({{"time", time}, {"location", "W0-D"}, {"pipe", pipe},
+                        {"value", d.valid ? json{voxel_name(int(d.v))} : json{"-"}}});
+      }
+      for (int s = 0; s < 3; ++s)
+        for (int pipe = 0; pipe < 4; ++pipe) {
+          const Element& e = before.P[size_t(pipe)][size_t(s)];
+          json v = json::array();
+          for (int l = 0; l < 3; ++l) {
+            if (!e.valid) v.push_back("-");
+            else if (l > s) v.push_back("0");
+            else v.push_back(voxel_name(int((e.v >> (7 * l)) & 127)));
+          }
+          rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-c"}, {"pipe", pipe}, {"value", v}});
+        }
+    }
+    return rows;
+  });
+}
+
+json table2() {
+  return in_child([] {
+    Geometry g;
+    const auto snaps = record_table_run(40, &g);
+    const size_t t1 = time_one(snaps);
+    json rows = json::array();
+    auto pos = [&](const Element& chain, const Element& at) -> json {
+      if (!chain.valid || !at.valid) return json{"-", "-"};
+      return json{std::to_string(chain.si) + std::to_string(g.real(chain.vr)) + std::to_string(chain.vk),
+                  coords(g, at, "\u2020")};
+    };
+    // The rows the paper prints: W0-A,B and W0-a,b from time 1, W1-a,b from 2, W2-a,b at 4.
+    for (int time = 1; time <= 4; ++time) {
+      const Snapshot& now = snaps[t1 + size_t(time) - 1];
+      const Snapshot& before = snaps[t1 + size_t(time) - 2];
+      for (int pipe = 0; pipe < 4; ++pipe)
+        rows.push_back({{"time", time}, {"location", "W0-A,B"}, {"pipe", pipe},
+                        {"value", pos(now.A0[size_t(pipe)], now.D[size_t(pipe)])}});
+      const int last = time == 1 ? 0 : time < 4 ? 1 : 2;
+      for (int s = 0; s <= last; ++s)
+        for (int pipe = 0; pipe < 4; ++pipe)
+          rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-a,b"}, {"pipe", pipe},
+                          {"value", pos(before.P[size_t(pipe)][size_t(s)], now.tap[size_t(pipe)][size_t(s) + 1])}});
+    }
+    return rows;
+  });
+}
+
+namespace {
+
+// Tag tracking: the cycle a tagged element enters a delay line and the cycle it leaves.
+struct Track {
+  int32_t id = -1;
+  long in = -1, out = -1;
+  void see(const Element& i, const Element& o, long cycle) {
+    if (id < 0 && i.valid && i.id >= 0) id = i.id, in = cycle;
+    if (id >= 0 && out < 0 && o.valid && o.id == id && cycle > in - 1) out = cycle;
+  }
+  long delay() const { return out >= 0 ? out - in : -1; }
+};
+
+json measure_delays(int V, int Np) {
+  Prepared p = arch_scene(V, Np, "lagrange3");
+  Top top("top", p);
+  Recorder rec("recorder");
+  rec.clk(top.clk);
+  // Pipeline 1 (any would do); the left-folding delay is measured where the stage takes it.
+  const int n = Np > 1 ? 1 : 0;
+  Track j, k, left_i, left_j, fold;
+  rec.on_cycle = [&](long c) {
+    const auto& pp = top.pipe[size_t(n)];
+    j.see(pp.group(kJ).stage_delay(0).last_in(), pp.group(kJ).stage_delay(0).last_out(), c);
+    k.see(pp.group(kK).stage_delay(0).last_in(), pp.group(kK).stage_delay(0).last_out(), c);
+    const auto& li = pp.group(kI).stage(1).left_folding_delay();
+    left_i.see(li.last_in(), li.last_out(), c);
+    const auto& lj = pp.group(kJ).stage(1).left_folding_delay();
+    left_j.see(lj.last_in(), lj.last_out(), c);
+    fold.see(pp.group(kI).stage(1).fold(0), pp.group(kI).stage(1).fold(1), c);
+  };
+  const long run = top.geo.preamble_cycles() + 2 * top.geo.cycles_per_slice + 4 * top.geo.cycles_per_row + 200;
+  sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * double(run), sc_core::SC_NS));
+  return {{"V", V},
+          {"Np", Np},
+          {"j_delay", j.delay()},
+          {"k_delay", k.delay()},
+          {"left_folding_delay", left_i.delay()},
+          {"left_folding_delay_j_group", left_j.delay()},
+          {"folding_delay", fold.delay()},
+          {"formula", {{"j_delay", V / Np}, {"k_delay", long(V) * V / Np}, {"left_folding_delay", V / Np}, {"folding_delay", 1}}}};
+}
+
+}  // namespace
+
+json table3(int V, int Np) {
+  json rows = json::array();
+  if (V > 0 && Np > 0) {
+    rows.push_back(in_child([=] { return measure_delays(V, Np); }));
+    return rows;
+  }
+  for (int v : {4, 8, 16, 32, 64, 256})
+    for (int np : {1, 2, 4, 8, 16})
+      if (np <= v) rows.push_back(in_child([=] { return measure_delays(v, np); }));
+  return rows;
+}
+
+json table4(double tm_ns) {
+  // Measure one frame per N_p: the read period (first read to last read) and the whole frame.
+  json measured = json::array();
+  for (int np : {2, 4, 8, 16, 32, 64}) {
+    const int V = std::max(16, 2 * np);
+    measured.push_back(in_child([=] {
+      Prepared p = arch_scene(V, np, "lagrange2");
+      Top top("top", p);
+      Recorder rec("recorder");
+      rec.clk(top.clk);
+      long first = -1, last = -1;
+      uint64_t reads = 0;
+      rec.on_cycle = [&](long c) {
+        bool any = false;
+        for (auto& b : top.bank) any |= b.reads() > 0;
+        uint64_t r = 0;
+        for (auto& b : top.bank) r += b.reads();
+        if (r > reads) {
+          if (first < 0) first = c;
+          last = c;
+          reads = r;
+        }
+        (void)any;
+      };
+      sc_core::sc_start(sc_core::sc_time(tm_ns * double(top.frame_cycles_bound()), sc_core::SC_NS));
+      return json{{"V", V}, {"Np", np}, {"read_period_cycles", last - first + 1}, {"reads", reads},
+                  {"frame_cycles", top.compositor->last_cycle() + 1}};
+    }));
+  }
+  json rows = json::array();
+  for (const auto& m : measured) {
+    const double V = m["V"].get<double>();
+    const double cycles_per_voxel = m["read_period_cycles"].get<double>() / (V * V * V);  // measured: 1/N_p
+    for (int nf : {30, 20, 10}) {
+      // Equation 15 with the measured cost: V^3 * cycles_per_voxel * T_m * N_f <= 1; the paper
+      // rounds the root to the nearest integer (e.g. 202.7 -> 203 for N_p = 2 at 30 Hz).
+      const double vmax = std::cbrt(1.0 / (nf * tm_ns * 1e-9 * cycles_per_voxel));
+      rows.push_back({{"frames_per_s", nf}, {"Np", m["Np"]}, {"Vmax", int(std::lround(vmax))}, {"Vmax_exact", vmax},
+                      {"measured", m}});
+    }
+  }
+  return rows;
+}
+
+std::string format_table(int n, const json& t) {
+  std::ostringstream os;
+  auto cell = [](const json& v) {
+    std::string s;
+    if (v.size() == 1) return v[0].get<std::string>();
+    s = "(";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i].get<std::string>();
+    return s + ")";
+  };
+  if (n == 1 || n == 2) {
+    os << (n == 1 ? "Table 1: data flow of the i-direction 1D convolution (V = N_p = 4, M = 3), from the cycle level's registers\n"
+                  : "Table 2: resampling and sheared positions (i-direction), from the cycle level's registers\n");
+    os << "time  location  pipe 0                 pipe 1                 pipe 2                 pipe 3\n";
+    for (size_t r = 0; r < t.size(); r += 4) {
+      char head[32];
+      std::snprintf(head, sizeof head, "%-5d %-9s", t[r]["time"].get<int>(), t[r]["location"].get<std::string>().c_str());
+      os << head;
+      for (int p = 0; p < 4; ++p) {
+        char c[64];
+        std::snprintf(c, sizeof c, " %-22s", cell(t[r + size_t(p)]["value"]).c_str());
+        os << c;
+      }
+      os << "\n";
+    }
+    if (n == 1)
+      os << "(p, q, r) = p W1 + q W2 + r W3 with W1 = 1, W2 = 128, W3 = 128^2.\n"
+            "Note: at time 5, W0-D follows equation 12, (0 + 0 + 1) mod 4 puts v001 in bank 1: the row reads\n"
+            "v301 v001 v101 v201; the copy of the paper prints v001 v101 v201 v301.\n";
+  } else if (n == 3) {
+    os << "Table 3: delays measured by tag tracking on the delay lines (units of T_m), beside the paper's formulas\n";
+    os << "   V  N_p | j-delay (V/N_p) | k-delay (V^2/N_p) | left folding (V/N_p) | folding (1)\n";
+    for (const auto& r : t) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%4d %4d | %6ld (%6d)  | %8ld (%8ld) | %8ld (%6d)      | %3ld (1)\n", r["V"].get<int>(),
+                    r["Np"].get<int>(), r["j_delay"].get<long>(), r["formula"]["j_delay"].get<int>(),
+                    r["k_delay"].get<long>(), r["formula"]["k_delay"].get<long>(), r["left_folding_delay"].get<long>(),
+                    r["formula"]["left_folding_delay"].get<int>(), r["folding_delay"].get<long>());
+      os << line;
+    }
+  } else if (n == 4) {
+    os << "Table 4: maximum volume dimension V for a frame rate (equation 15 with the measured cycles per voxel)\n";
+    os << "N_f \\ N_p";
+    for (int np : {2, 4, 8, 16, 32, 64}) os << "\t" << np;
+    os << "\n";
+    for (int nf : {30, 20, 10}) {
+      os << nf;
+      for (const auto& r : t)
+        if (r["frames_per_s"].get<int>() == nf) os << "\t" << r["Vmax"].get<int>();
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+}  // namespace ppconv
