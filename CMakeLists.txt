@@ -100,6 +100,11 @@ target_compile_options(ppconv_tests PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_tests PRIVATE ppconv_golden ppconv_volpack GTest::gtest_main)
 gtest_discover_tests(ppconv_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+add_executable(ppconv_arch_tests testbench/tests/test_arch.cpp)
+target_compile_options(ppconv_arch_tests PRIVATE ${PPCONV_WARNINGS})
+target_link_libraries(ppconv_arch_tests PRIVATE ppconv_arch GTest::gtest_main)
+gtest_discover_tests(ppconv_arch_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)

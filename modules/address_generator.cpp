@@ -20,8 +20,11 @@ BankRequest address_of(const Geometry& g, long t, int p) {
   e.valid = t >= 0 && uint64_t(t) < g.read_cycles();
   if (e.valid) {
     e.id = int32_t(t * g.Np + p);
+    e.last = uint64_t(t) + 1 == g.read_cycles();
     int xyz[3];
-    g.storage(g.real(vi), g.real(row), k, xyz);
+    // (the skew mutation reads the voxel one rotation step off: the wrong bank contents)
+    const int vread = g.mutation == "skew" ? mod(long(m) - g.rot(row, k) - 1, g.V) : vi;
+    g.storage(g.real(vread), g.real(row), k, xyz);
     r.read = true;
     r.index = g.index_of(xyz);
   }

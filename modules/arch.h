@@ -21,6 +21,7 @@
 // delays are exactly Table 3's: folding delay 1, left-folding delay V/N_p.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "golden/dda.h"
@@ -50,6 +51,15 @@ struct Geometry {
   int axis_obj[3] = {0, 1, 2};  // object axis of i, j, k
   int dims_obj[3] = {0, 0, 0};
   bool mirror_k = false;
+  // A deliberate fault for the regression that must fail (test_arch's mutation tests): one of
+  // j_delay+1, j_delay-1, k_delay+1, k_delay-1, left_folding+1, left_folding-1, folding+1,
+  // folding-1, skew (the address generator reads with the rotation off by one). Empty: none.
+  std::string mutation;
+  int mutated(const char* what, int length) const {
+    if (mutation == std::string(what) + "+1") return length + 1;
+    if (mutation == std::string(what) + "-1") return length > 0 ? length - 1 : 0;
+    return length;
+  }
 
   long period(int group) const { return group == kI ? 0 : group == kJ ? cycles_per_row : cycles_per_slice; }
   int rot(int r, int k) const { return mod(long(r) + k + c0, V); }
@@ -88,6 +98,7 @@ struct Element {
   int64_t v = 0;      // value: voxel, a, b or s
   bool valid = false; // from a real read (not preamble or drain): "-" in Tables 1 and 2
   bool live = false;  // on the stream (the address generator's, preamble and drain included)
+  bool last = false;  // started by the frame's last read: its exit ends the frame
   int32_t id = -1;    // tag of the voxel read that started it (Table 3 tracking)
   int32_t m = 0;      // skew index of the chain's own element
   int16_t vi = 0, vr = 0, vk = 0;  // virtual coordinates (after a group: of its slot)
@@ -96,7 +107,7 @@ struct Element {
   int32_t u = 0, w = 0;            // base-plane ray of the i and j slots
   bool ei = false, ej = false, ek = false;  // slot enabled along i, j; k in range
   bool operator==(const Element& o) const {
-    return v == o.v && valid == o.valid && live == o.live && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk &&
+    return v == o.v && valid == o.valid && live == o.live && last == o.last && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk &&
            si == o.si && sj == o.sj && sk == o.sk && ph == o.ph && u == o.u && w == o.w && ei == o.ei && ej == o.ej && ek == o.ek;
   }
 };

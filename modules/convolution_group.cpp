@@ -8,12 +8,15 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
                                    const ShearDDA& shear, GroupFormat fmt, TableMode table)
     : name_(name), axis_(axis), p_(pipe), geo_(g), shear_(shear), fmt_(fmt), table_(table) {
   const int M = g.M;
-  own_fold_ = DelayLine(name + ".folding_delay", g.A);
+  own_fold_ = DelayLine(name + ".folding_delay", g.mutated("folding", g.A));
   lat_.assign(size_t(M) + 1, Element{});  // L_1 .. L_M (L_M: position only)
-  for (int s = 0; s < M; ++s) stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.cycles_per_row);
+  for (int s = 0; s < M; ++s)
+    stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.mutated("left_folding", g.cycles_per_row));
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
   for (int s = 0; s + 1 < M; ++s)
-    pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname, int(g.period(axis)));
+    pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname,
+                         axis == kJ ? g.mutated("j_delay", int(g.period(axis)))
+                                    : axis == kK ? g.mutated("k_delay", int(g.period(axis))) : 0);
   P_.assign(size_t(M), Element{});
   tap_.assign(size_t(M), Element{});
   path_.assign(size_t(M), TapPath::direct);

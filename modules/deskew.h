@@ -17,10 +17,14 @@ class Deskew : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_out<Element>> out{"out"};  // by rendering pipeline
 
   Deskew(sc_core::sc_module_name name, const Geometry& g);
+  // The cycle the chains of the frame's last read arrived: the frame has drained through the
+  // convolution pipelines (-1 until then).
+  long frame_end() const { return frame_end_; }
 
  private:
   void tick();
   const Geometry& geo_;
+  long cycle_ = 0, frame_end_ = -1;
 };
 
 // An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).

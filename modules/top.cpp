@@ -4,8 +4,9 @@
 
 namespace ppconv::arch {
 
-Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table)
+Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const std::string& mutation)
     : sc_module(name), clk("clk", sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS)), geo(make_geometry(p.cfg, p.fz)) {
+  geo.mutation = mutation;
   const int Np = geo.Np;
   if (geo.M > kMaxLateral)
     throw InputError(p.scene.file, "kernel.name",

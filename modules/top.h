@@ -20,7 +20,7 @@ namespace ppconv::arch {
 
 class Top : public sc_core::sc_module {
  public:
-  Top(sc_core::sc_module_name name, const Prepared& p, TableMode table = {});
+  Top(sc_core::sc_module_name name, const Prepared& p, TableMode table = {}, const std::string& mutation = "");
 
   sc_core::sc_clock clk;
   Geometry geo;

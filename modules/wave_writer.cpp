@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cctype>
 #include <cmath>
@@ -103,7 +104,7 @@ double bits_real(uint64_t b) {
 }
 
 std::string temp_name(const std::string& path) {
-  static unsigned counter = 0;
+  static std::atomic<unsigned> counter{0};
   return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
@@ -496,6 +497,7 @@ void WaveWriter::close() {
     b.f = nullptr;
     if (b.io_error && err.empty()) err = "write error on " + tmp_path_;
   } else {
+    if (fstWriterGetFseekFailed(b.fst) && err.empty()) err = "write error on " + tmp_path_;
     fstWriterClose(b.fst);
     b.fst = nullptr;
   }
@@ -676,7 +678,6 @@ void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
   out += "[*]\n";
   out += "[dumpfile] \"" + rel.generic_string() + "\"\n";
   out += "[savefile] \"" + g.generic_string() + "\"\n";
-  out += "[timestart] 0\n";
   for (const auto& grp : groups) {
     const std::string name = one_line(grp.name);
     out += "@800200\n-" + name + "\n";

@@ -78,7 +78,7 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   CycleResult r;
   const auto t0 = std::chrono::steady_clock::now();
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  Top top("top", p);
+  Top top("top", p, {}, opt.mutation);
   std::unique_ptr<Expected> exp;
   std::unique_ptr<Checker> checker;
   uint64_t golden_samples = 0;
@@ -98,8 +98,11 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   r.samples = top.compositor->samples();
   r.read_cycles = long(top.geo.read_cycles());
   r.preamble = top.geo.preamble_cycles();
-  // The compositor counts from the first clock edge, as the address generator does.
-  r.cycles = top.compositor->last_cycle() + 1;
+  // The frame ends when the chains of its last read have left the deskew and been composited
+  // (the compositor takes them one cycle later); cycles count from the first clock edge, the
+  // address generator's first request.
+  r.cycles = top.deskew->frame_end() + 2;
+  if (top.compositor->last_cycle() >= r.cycles) r.cycles = top.compositor->last_cycle() + 1;  // cannot happen
   r.latency = r.cycles - r.read_cycles;
   if (checker) {
     r.mismatch = checker->mismatch;
