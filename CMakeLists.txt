@@ -47,6 +47,11 @@ target_compile_definitions(ppconv_golden PUBLIC
 target_link_libraries(ppconv_golden PUBLIC
   OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP Threads::Threads)
 
+# ------------------------------------------------ waves (FST/VCD, GTKWave save files)
+enable_testing()
+include(GoogleTest)
+include(${CMAKE_CURRENT_SOURCE_DIR}/modules/wave_writer.cmake)
+
 # ------------------------------------------------ SystemC architecture model
 # Debian's libsystemc-dev ships pkg-config files, no CMake package.
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
@@ -62,10 +67,11 @@ add_library(ppconv_arch STATIC
   modules/top.cpp
   testbench/sim/cycle_level.cpp
   testbench/sim/tables.cpp
+  testbench/sim/wave_probe.cpp
 )
 target_include_directories(ppconv_arch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_arch PRIVATE ${PPCONV_WARNINGS})
-target_link_libraries(ppconv_arch PUBLIC ppconv_golden PkgConfig::SYSTEMC)
+target_link_libraries(ppconv_arch PUBLIC ppconv_golden ppconv_waves PkgConfig::SYSTEMC)
 
 # ------------------------------------------------- VolPack (comparison only)
 add_library(ppconv_volpack STATIC testbench/volpack/volpack_ref.cpp)

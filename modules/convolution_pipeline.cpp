@@ -4,7 +4,7 @@ namespace ppconv::arch {
 
 ConvolutionPipeline::ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g,
                                          const ShearDDA& shear, const Formats& fmt, TableMode table)
-    : sc_module(name), geo_(g), n_(bank), p_(g.d > 0 ? bank : g.Np - 1 - bank) {
+    : sc_module(name), geo_(g), fmt_(fmt), n_(bank), p_(g.d > 0 ? bank : g.Np - 1 - bank) {
   const int W = fmt.weight_frac_bits, G = fmt.guard_bits;
   GroupFormat gi{W - G, fmt.stage_bits(), fmt.saturate, false, (1 << fmt.voxel_bits) - 1, fmt.rounding};
   GroupFormat gj = gi;

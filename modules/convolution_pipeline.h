@@ -32,10 +32,12 @@ class ConvolutionPipeline : public sc_core::sc_module {
   ConvolutionGroup& group(Axis a) { return *groups_[a]; }
   const ConvolutionGroup& group(Axis a) const { return *groups_[a]; }
   int latency() const;  // voxel in -> sample out
+  const Formats& formats() const { return fmt_; }
 
  private:
   void tick();
   const Geometry& geo_;
+  Formats fmt_;
   int n_, p_;
   std::unique_ptr<ConvolutionGroup> groups_[3];
 };

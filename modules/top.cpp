@@ -51,6 +51,36 @@ Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const
   MemoryBank::load(banks, geo, p.volume);
 }
 
+nlohmann::json Top::resources() const {
+  const Formats fm = pipe[0].formats();
+  uint64_t mults = 0, adders = 0, delay_bits = 0, delay_lines = 0, words = 0;
+  for (const auto& pp : pipe) {
+    for (int a = 0; a < 3; ++a) {
+      const ConvolutionGroup& g = pp.group(Axis(a));
+      // element widths: voxels into the i group, stage registers after it
+      const int in_bits = a == kI ? fm.voxel_bits : fm.stage_bits();
+      const int sum_bits = fm.stage_bits() + fm.weight_frac_bits + 2;
+      mults += uint64_t(geo.M);
+      adders += uint64_t(geo.M);
+      delay_bits += uint64_t(geo.A) * in_bits;  // the own element's folding delays
+      for (int s = 0; s < geo.M; ++s) {
+        if (s >= 1) {
+          delay_bits += g.stage(s).left_folding_delay().bits(in_bits) + uint64_t(2 * geo.A) * in_bits;
+          ++delay_lines;
+        }
+        if (s + 1 < geo.M) {
+          delay_bits += g.stage_delay(s).bits(sum_bits);
+          delay_lines += g.stage_delay(s).length() > 0;
+        }
+      }
+    }
+  }
+  for (const auto& b : bank) words += b.words_count();
+  return {{"source", "elaborated modules"}, {"multipliers", mults}, {"adders", adders},
+          {"delay_line_bits", delay_bits}, {"delay_lines", delay_lines}, {"bank_words", words},
+          {"banks", geo.Np}, {"bank_word_bits", fm.voxel_bits}, {"pipelines", geo.Np}};
+}
+
 long Top::frame_cycles_bound() const {
   // request -> bank data (1) -> pipeline (latency) -> sample register -> deskew (1) -> compositor (1)
   return geo.preamble_cycles() + long(geo.read_cycles()) + 2 + pipe[0].latency() + 4;

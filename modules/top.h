@@ -40,6 +40,9 @@ class Top : public sc_core::sc_module {
   // Cycles from the first request to the last composited sample of the frame (upper bound
   // used to run the simulation): preamble + V^3/N_p + latency.
   long frame_cycles_bound() const;
+  // What was elaborated, counted from the modules: multipliers and adders (one each per stage),
+  // delay-line bits, bank words.
+  nlohmann::json resources() const;
   // Which pipelines each pipeline's lateral inputs are bound to (the ring test).
   std::vector<std::pair<int, int>> ring() const { return ring_; }
 

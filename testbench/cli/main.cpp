@@ -3,6 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
 #include <iostream>
 
 #include "golden/error.h"
@@ -46,6 +49,10 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
     if (r.cycles) std::printf("cycles        %ld (%.2f M cycles/s)\n", *r.cycles, r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0);
     std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
                 r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
+    if (r.extra.contains("waves"))
+      std::printf("waves         %s (%s signals)\n  open with:   %s\n", r.extra["waves"]["dump"].get<std::string>().c_str(),
+                  std::to_string(r.extra["waves"]["signals"].get<uint64_t>()).c_str(),
+                  r.extra["waves"]["command"].get<std::string>().c_str());
     if (r.vs_float)
       std::printf("vs golden-float  max_abs %.3g  rmse %.3g  psnr %s dB\n", r.vs_float->max_abs, r.vs_float->rmse,
                   std::isfinite(r.vs_float->psnr_db) ? std::to_string(r.vs_float->psnr_db).c_str() : "inf");
@@ -97,6 +104,12 @@ int main(int argc, char** argv) {
   render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
   render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
   render->add_flag("--quiet", quiet, "no progress or summary");
+  std::string waves, waves_scope, waves_window;
+  render->add_option("--waves", waves, "cycle level: dump waves to FILE.fst (or .vcd), with FILE.gtkw beside it");
+  render->add_option("--waves-scope", waves_scope,
+                     "comma-separated name prefixes to dump, e.g. top.pipe[1] or top.pipe[0].i_group,top.address_generator "
+                     "(default: everything)");
+  render->add_option("--waves-window", waves_window, "FIRST:LAST cycles to dump (default: the whole frame)");
 
   auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
 
@@ -128,7 +141,37 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (*render) return cmd_render(scene, level, out, sets, threads, quiet);
+    ppconv::CycleOptions copt;
+    if (*render && !waves.empty()) {
+      copt.waves.path = waves;
+      const auto ext = std::filesystem::path(waves).extension().string();
+      if (ext != ".fst" && ext != ".vcd") throw ppconv::InputError(waves, "--waves", "the dump must be a .fst or .vcd file");
+      std::stringstream ss(waves_scope);
+      for (std::string item; std::getline(ss, item, ',');)
+        if (!item.empty()) copt.waves.scopes.push_back(item);
+      if (!waves_window.empty()) {
+        const auto colon = waves_window.find(':');
+        char* end = nullptr;
+        const std::string a = waves_window.substr(0, colon), b = colon == std::string::npos ? "" : waves_window.substr(colon + 1);
+        const unsigned long long first = std::strtoull(a.c_str(), &end, 10);
+        const bool ok_a = !a.empty() && *end == 0;
+        const unsigned long long last = std::strtoull(b.c_str(), &end, 10);
+        const bool ok_b = !b.empty() && *end == 0;
+        if (colon == std::string::npos || !ok_a || !ok_b || last < first)
+          throw ppconv::InputError(waves_window, "--waves-window", "expects FIRST:LAST cycles with FIRST <= LAST");
+        copt.waves.first = first;
+        copt.waves.last = last;
+      }
+    } else if (*render && (!waves_scope.empty() || !waves_window.empty())) {
+      throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
+    }
+    ppconv::register_arch_levels(copt);
+    if (*render) {
+      if (!waves.empty() && !level.empty() && level != "cycle")
+        throw ppconv::InputError(waves, "--waves", "waves come from the cycle level (--level cycle)");
+      if (!waves.empty()) level = level.empty() ? "cycle" : level;
+      return cmd_render(scene, level, out, sets, threads, quiet);
+    }
     if (*scenes) {
       for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, s.description);
       return 0;

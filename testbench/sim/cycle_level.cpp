@@ -92,6 +92,12 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
     checker->clk(top.clk);
     for (int n = 0; n < top.geo.Np; ++n) checker->lane[size_t(n)](top.lane[size_t(n)]);
   }
+  std::unique_ptr<WaveProbe> probe;
+  if (!opt.waves.path.empty()) {
+    probe = std::make_unique<WaveProbe>("waves", top, opt.waves, p.cfg.memory_cycle_ns);
+    probe->clk(top.clk);
+  }
+  r.resources = top.resources();
   const long bound = opt.max_cycles >= 0 ? opt.max_cycles : top.frame_cycles_bound();
   sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * double(bound), sc_core::SC_NS));
   r.baseplane = top.compositor->baseplane().image();
@@ -128,6 +134,11 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
       }
     }
   }
+  if (probe) {
+    r.wave_signals = probe->signals();
+    r.gtkw = probe->finish();
+    r.waves = opt.waves.path;
+  }
   r.sc_errors = sc_core::sc_report_handler::get_count(sc_core::SC_ERROR);
   r.sc_warnings = sc_core::sc_report_handler::get_count(sc_core::SC_WARNING);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -138,9 +149,9 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
 
 namespace ppconv {
 
-void register_arch_levels() {
-  register_level("cycle", [](const Prepared& p) {
-    const CycleResult c = run_cycle_level(p);
+void register_arch_levels(const CycleOptions& opt) {
+  register_level("cycle", [opt](const Prepared& p) {
+    const CycleResult c = run_cycle_level(p, opt);
     RenderRun r;
     r.baseplane = c.baseplane;
     r.samples = c.samples;
@@ -155,6 +166,10 @@ void register_arch_levels() {
                               {"result", c.mismatch ? "mismatch" : "bit-exact"},
                               {"first_mismatch", c.first_mismatch}};
     r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
+    r.extra["resources"] = c.resources;
+    if (!c.waves.empty())
+      r.extra["waves"] = {{"dump", c.waves}, {"gtkw", c.gtkw}, {"signals", c.wave_signals},
+                          {"command", "gtkwave " + c.waves + " " + c.gtkw}};
     if (c.mismatch) r.failure = "cross-check: " + c.first_mismatch;
     return r;
   });

@@ -8,6 +8,7 @@
 
 #include "golden/image.h"
 #include "render.h"
+#include "sim/wave_probe.h"
 
 namespace ppconv {
 
@@ -17,6 +18,7 @@ struct CycleOptions {
   // Mutations for the regression that must fail (arch_mutation): lengthen or shorten one delay
   // line, or rotate the skew wrongly. Empty: none.
   std::string mutation;
+  WaveOptions waves;  // opt-in: --waves FILE.fst [--waves-scope ...] [--waves-window FIRST:LAST]
 };
 
 struct CycleResult {
@@ -30,6 +32,9 @@ struct CycleResult {
   std::string first_mismatch;  // "pipe 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
   uint64_t sc_errors = 0, sc_warnings = 0;
   double wall_s = 0;
+  std::string waves, gtkw;  // the dump and its GTKWave save file, if waves were asked for
+  uint64_t wave_signals = 0;
+  nlohmann::json resources;  // counted from the elaborated modules
 };
 
 CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt = {});
@@ -37,6 +42,7 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt = {});
 }  // namespace ppconv
 
 namespace ppconv {
-// Registers the SystemC levels with the front door (render.h): "cycle".
-void register_arch_levels();
+// Registers the SystemC levels with the front door (render.h): "cycle". `opt` applies to the
+// cycle level's runs of this process (the CLI's --waves options).
+void register_arch_levels(const CycleOptions& opt = {});
 }  // namespace ppconv
