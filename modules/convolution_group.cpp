@@ -18,6 +18,7 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
                          axis == kJ ? g.mutated("j_delay", int(g.period(axis)))
                                     : axis == kK ? g.mutated("k_delay", int(g.period(axis))) : 0);
   P_.assign(size_t(M), Element{});
+  scratch_.assign(size_t(M), Element{});
   tap_.assign(size_t(M), Element{});
   path_.assign(size_t(M), TapPath::direct);
   chain_out_.assign(size_t(M), Element{});
@@ -103,15 +104,15 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
   // Own element through A folding delays: W0-D.
   const Element own_d = own_fold_.step(own);  // own(t - A)
 
-  std::vector<Element>& next = tap_;  // reuse as scratch for the operands
-  Element newP[kMaxM];
+  std::vector<Element>& next = tap_;  // the operands of this cycle
+  std::vector<Element>& newP = scratch_;
   // stage 0
   {
     Element c = start_chain(own_d);
     if (sc == 0) take_tags(&c, own_d, axis_);
     chain0_ = c;
     c.v = weight(c, 0) * own_d.v;
-    newP[0] = c;
+    newP[0] = c;  // NOLINT
     next[0] = own_d;
     path_[0] = TapPath::direct;
   }
@@ -131,7 +132,7 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
     const int64_t r = round_shift(last.v, fmt_.shift, fmt_.rounding);
     last.v = fmt_.clamp_to_voxels ? std::clamp<int64_t>(r, 0, fmt_.vmax) : fit_signed(r, fmt_.bits, fmt_.saturate);
   }
-  for (int s = 0; s < M; ++s) P_[size_t(s)] = newP[s];
+  P_.swap(newP);
   own_d_ = own_d;
   out_ = P_[size_t(M - 1)];
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.

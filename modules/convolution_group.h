@@ -75,7 +75,7 @@ class ConvolutionGroup {
   std::vector<Element> lat_;               // L_1 .. L_{M-1} (registered)
   std::vector<ConvolutionStage> stages_;   // index s = 1 .. M-1 used
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
-  std::vector<Element> P_, tap_;
+  std::vector<Element> P_, tap_, scratch_;
   std::vector<TapPath> path_;
   std::vector<Element> chain_out_;
   Element out_, chain0_, last_pos_;

@@ -30,7 +30,8 @@ void ConvolutionPipeline::tick() {
   // The group boundaries are registers: j takes i's output of the last cycle, k j's.
   const Element j_in = groups_[kI]->output(), k_in = groups_[kJ]->output();
   const Lateral& in = geo_.d > 0 ? from_right.read() : from_left.read();  // direction selector
-  Lateral out;
+  Lateral& out = out_;
+  out.n = geo_.M;
   const ConvolutionGroup* gs[3] = {groups_[kI].get(), groups_[kJ].get(), groups_[kK].get()};
   groups_[kI]->step(voxel.read(), in.e[kI].data());
   groups_[kJ]->step(j_in, in.e[kJ].data());

@@ -40,6 +40,7 @@ class ConvolutionPipeline : public sc_core::sc_module {
   Formats fmt_;
   int n_, p_;
   std::unique_ptr<ConvolutionGroup> groups_[3];
+  Lateral out_;  // scratch for the lateral output
 };
 
 }  // namespace ppconv::arch

@@ -14,7 +14,14 @@ namespace ppconv::arch {
 constexpr int kMaxLateral = 9;  // M <= 9 at the cycle level
 struct Lateral {
   std::array<std::array<Element, kMaxLateral>, 3> e{};
-  bool operator==(const Lateral& o) const { return e == o.e; }
+  int n = 0;  // entries used per group (M)
+  bool operator==(const Lateral& o) const {
+    if (n != o.n) return false;
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < n; ++s)
+        if (!(e[size_t(a)][size_t(s)] == o.e[size_t(a)][size_t(s)])) return false;
+    return true;
+  }
 };
 
 // A memory request of the address generator to one bank: the index to read (equation 11) and

@@ -99,7 +99,9 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   }
   r.resources = top.resources();
   const long bound = opt.max_cycles >= 0 ? opt.max_cycles : top.frame_cycles_bound();
+  const auto ts = std::chrono::steady_clock::now();
   sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * double(bound), sc_core::SC_NS));
+  r.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
   r.baseplane = top.compositor->baseplane().image();
   r.samples = top.compositor->samples();
   r.read_cycles = long(top.geo.read_cycles());
@@ -166,6 +168,8 @@ void register_arch_levels(const CycleOptions& opt) {
                               {"result", c.mismatch ? "mismatch" : "bit-exact"},
                               {"first_mismatch", c.first_mismatch}};
     r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
+    r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
+    r.extra["simulated_cycles_per_s"] = c.sim_s > 0 ? double(c.cycles) / c.sim_s : 0.0;
     r.extra["resources"] = c.resources;
     if (!c.waves.empty())
       r.extra["waves"] = {{"dump", c.waves}, {"gtkw", c.gtkw}, {"signals", c.wave_signals},

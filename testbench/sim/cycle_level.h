@@ -32,6 +32,7 @@ struct CycleResult {
   std::string first_mismatch;  // "pipe 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
   uint64_t sc_errors = 0, sc_warnings = 0;
   double wall_s = 0;
+  double sim_s = 0;  // sc_start alone
   std::string waves, gtkw;  // the dump and its GTKWave save file, if waves were asked for
   uint64_t wave_signals = 0;
   nlohmann::json resources;  // counted from the elaborated modules

@@ -1,0 +1,65 @@
+// ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12) as a loosely-timed
+// TLM-2.0 target (the tlm level, SPEC section 4). The bank holds V^3/N_p 16-bit words laid out
+// exactly as the cycle level's MemoryBank (Geometry::bank_of / index_of of the voxel's storage
+// coordinates); its byte address space is word index * 2, host byte order.
+//
+// b_transport serves READ and WRITE bursts of `data_length / 2` words, one word per T_m, and
+// annotates that occupancy on the delay. A burst is contiguous (generic-payload semantics) unless
+// it carries a GatherExtension: then beat b reads word index[b] (the address generator's row of
+// equation 11 is contiguous in the bank only when the sheared i axis is storage x). The bank is
+// pipelined: a word leaves kAccessLatency cycles after its request, which the annotation of the
+// burst does not include (the next burst is requested while the last word is on its way; the
+// latency is counted once, in the frame's drain). transport_dbg is the host's backdoor (load,
+// fault injection), untimed, contiguous only.
+#pragma once
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "golden/volume.h"
+#include "modules/arch.h"
+
+namespace ppconv::arch {
+
+// Per-beat word indices of a burst (a gather/scatter list). Mandatory for the bank when present:
+// beats = data_length / 2 entries.
+struct GatherExtension : tlm::tlm_extension<GatherExtension> {
+  const int64_t* index = nullptr;
+  size_t beats = 0;
+  tlm::tlm_extension_base* clone() const override { return new GatherExtension(*this); }
+  void copy_from(const tlm::tlm_extension_base& e) override { *this = static_cast<const GatherExtension&>(e); }
+};
+
+class TlmBank : public sc_core::sc_module {
+ public:
+  static constexpr int kAccessLatency = 1;  // cycles from a word's request to its data (as MemoryBank)
+
+  tlm_utils::simple_target_socket<TlmBank> socket;
+
+  TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle);
+
+  // The host's image of every bank (what MemoryBank::load stores): voxel (x, y, z) of the V^3
+  // cube in bank bank_of(x, y, z) at index index_of(x, y, z), padding 0. Loaded through
+  // transport_dbg by the top.
+  static std::vector<std::vector<uint16_t>> skewed_images(const Geometry& g, const Volume& vol);
+
+  int bank() const { return n_; }
+  uint64_t words_read() const { return words_read_; }
+  uint64_t transactions() const { return transactions_; }
+  uint64_t gathers() const { return gathers_; }
+  size_t size() const { return mem_.size(); }
+
+ private:
+  void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay);
+  unsigned int transport_dbg(tlm::tlm_generic_payload& t);
+
+  int n_;
+  sc_core::sc_time tm_;
+  std::vector<uint16_t> mem_;
+  uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
+};
+
+}  // namespace ppconv::arch

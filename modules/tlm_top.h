@@ -1,0 +1,100 @@
+// ppconv — the tlm level's top (SPEC section 4): N_p skewed memory banks as TLM-2.0 targets, the
+// address generator as the initiator, and the convolution block (the N_p convolution pipelines,
+// the deskew and the compositor, Fig. 9) as the target of the row stream; loosely timed.
+//
+// The convolution block receives each row in stream order (skewed, word m = g N_p + p), deskews
+// it by the row's rotation into its slice buffer (virtual -> real coordinates, arch.h), and once
+// a slice is complete runs the i- and j-passes of that slice and the k-pass of the slice whose M
+// slices are now in, then composites its samples: the arithmetic of golden-fixed (format.h) with
+// its own helpers (slice_dda, slot_ray, fixed_weights, round_shift, fit_signed, FixedCompositor),
+// so that the base plane is bit-exact. It consumes the rows at the rate the banks deliver them
+// and annotates, on the frame's last row, the drain of the pipeline: the three groups'
+// latencies A + (M - 1)(1 + period) + 1 (as ConvolutionGroup::latency) and one cycle each for
+// the deskew and the compositor.
+//
+// Cycle estimate = preamble + V^3/N_p (the banks' annotations) + the bank's access latency +
+// the drain, i.e. V^3/N_p + L with L = preamble + 3 + sum over the i, j, k groups of
+// A + (M - 1)(1 + period) + 1: the cycle level's count (test_arch's expect_bit_exact).
+#pragma once
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include <memory>
+#include <vector>
+
+#include "golden/composite.h"
+#include "golden/dda.h"
+#include "modules/arch.h"
+#include "modules/tlm_bank.h"
+#include "modules/tlm_initiator.h"
+#include "render.h"
+
+namespace ppconv::arch {
+
+constexpr int kTlmDeskewLatency = 1, kTlmCompositorLatency = 1;
+
+// A + (M - 1)(1 + period) + 1: one group's latency (the cycle level's ConvolutionGroup::latency).
+long tlm_group_latency(const Geometry& g, int axis);
+// The three groups, the deskew and the compositor: what the convolution block annotates at the end.
+long tlm_drain_cycles(const Geometry& g);
+// L = preamble + bank access + drain = preamble + 3 + sum of the groups' latencies.
+long tlm_latency(const Geometry& g);
+
+class TlmConvolution : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<TlmConvolution> socket;
+
+  TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p, const sc_core::sc_time& memory_cycle);
+
+  const FixedCompositor& compositor() const { return comp_; }
+  uint64_t samples() const { return samples_; }
+  uint64_t rows() const { return rows_; }
+  uint64_t voxels_in() const { return voxels_in_; }  // real (not padding) voxels deskewed into slices
+  bool frame_done() const { return frame_done_; }
+
+ private:
+  void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay);
+  void row(int r, int k, const uint16_t* w);
+  void slice_step(int kp);  // golden-fixed's loop body for kp: i/j-pass of slice kp, k-pass of kp - ahead
+
+  const Geometry& geo_;
+  const Factorization& fz_;
+  const Config& cfg_;
+  sc_core::sc_time tm_;
+  FixedCompositor comp_;
+  int Ni_, Nj_, Nk_, M_, off_, ahead_;
+  std::vector<uint16_t> slice_;                  // the slice being read, real (i, j), j-major
+  std::vector<std::vector<int64_t>> ring_;       // b of the last M slices
+  std::vector<std::vector<SlotRay>> ri_, rj_;    // per ring slot
+  std::vector<SliceDDA> dda_;
+  std::vector<int64_t> a_;
+  std::vector<int> wi_, wj_, wk_;
+  uint64_t samples_ = 0, rows_ = 0, voxels_in_ = 0;
+  bool frame_done_ = false;
+};
+
+struct TlmTopOptions {
+  double quantum_cycles = 0;  // global quantum in T_m; 0: one slice (V^2/N_p)
+};
+
+class TlmTop : public sc_core::sc_module {
+ public:
+  TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOptions& opt = {});
+
+  Geometry geo;
+  sc_core::sc_time memory_cycle, quantum;
+  sc_core::sc_vector<TlmBank> bank{"bank"};
+  std::unique_ptr<TlmAddressGenerator> address_generator;
+  std::unique_ptr<TlmConvolution> convolution;
+
+  // The host's backdoor to a bank (debug transport, untimed): read or overwrite one word.
+  uint16_t peek(int bank_n, long index);
+  void poke(int bank_n, long index, uint16_t value);
+  uint64_t loaded_bytes() const { return loaded_bytes_; }
+
+ private:
+  uint64_t loaded_bytes_ = 0;
+};
+
+}  // namespace ppconv::arch
