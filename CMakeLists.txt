@@ -63,6 +63,7 @@ add_library(ppconv_arch STATIC
   modules/address_generator.cpp
   modules/memory_bank.cpp
   modules/deskew.cpp
+  modules/compute_core.cpp
   modules/compositor.cpp
   modules/top.cpp
   testbench/sim/cycle_level.cpp

@@ -42,6 +42,7 @@ AddressGenerator::AddressGenerator(sc_core::sc_module_name name, const Geometry&
 
 void AddressGenerator::tick() {
   for (int p = 0; p < geo_.Np; ++p) req[size_t(geo_.bank_of_pipe(p))].write(address_of(geo_, t_, p));
+  frame_start.write(t_ == -geo_.preamble_cycles());
   ++t_;
 }
 

@@ -19,6 +19,7 @@ class AddressGenerator : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_vector<sc_core::sc_out<BankRequest>> req{"req"};  // by physical bank
+  sc_core::sc_out<bool> frame_start{"frame_start"};              // with the frame's first request
 
   AddressGenerator(sc_core::sc_module_name name, const Geometry& g);
   long cycle() const { return t_; }

@@ -15,7 +15,9 @@ namespace ppconv::arch {
 class Compositor : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_in<Element>> lane{"lane"};
+  sc_core::sc_vector<sc_core::sc_in<bool>> lane_en{"lane_en"};
+  sc_core::sc_vector<sc_core::sc_in<int32_t>> lane_u{"lane_u"}, lane_w{"lane_w"};
+  sc_core::sc_vector<sc_core::sc_in<uint32_t>> lane_s{"lane_s"};
 
   Compositor(sc_core::sc_module_name name, const Geometry& g, const Formats& fmt, const TransferFunction& tf,
              int base_w, int base_h, bool enabled = true);

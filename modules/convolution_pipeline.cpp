@@ -1,5 +1,7 @@
 #include "modules/convolution_pipeline.h"
 
+#include "modules/address_generator.h"
+
 namespace ppconv::arch {
 
 ConvolutionPipeline::ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g,
@@ -33,7 +35,15 @@ void ConvolutionPipeline::tick() {
   Lateral& out = out_;
   out.n = geo_.M;
   const ConvolutionGroup* gs[3] = {groups_[kI].get(), groups_[kJ].get(), groups_[kK].get()};
-  groups_[kI]->step(voxel.read(), in.e[kI].data());
+  // The own voxel with its sheared position (the coordinates the address generator used).
+  Element own;
+  if (running_) {
+    own = address_of(geo_, t_, p_).coords;
+    own.v = voxel.read();
+    ++t_;
+  }
+  if (frame_start.read() && !running_) running_ = true, t_ = -geo_.preamble_cycles();
+  groups_[kI]->step(own, in.e[kI].data());
   groups_[kJ]->step(j_in, in.e[kJ].data());
   groups_[kK]->step(k_in, in.e[kK].data());
   for (int a = 0; a < 3; ++a)

@@ -19,7 +19,8 @@ namespace ppconv::arch {
 class ConvolutionPipeline : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<Element> voxel{"voxel"};            // from this pipeline's bank
+  sc_core::sc_in<bool> frame_start{"frame_start"};
+  sc_core::sc_in<uint32_t> voxel{"voxel"};           // from this pipeline's bank
   sc_core::sc_in<Lateral> from_right{"from_right"};  // ring neighbours
   sc_core::sc_in<Lateral> from_left{"from_left"};
   sc_core::sc_out<Lateral> lateral{"lateral"};
@@ -41,6 +42,10 @@ class ConvolutionPipeline : public sc_core::sc_module {
   int n_, p_;
   std::unique_ptr<ConvolutionGroup> groups_[3];
   Lateral out_;  // scratch for the lateral output
+  // The shear block's stream position: the cycle of the request whose data arrive now (the
+  // bank answers one cycle after the address generator asks); idle until frame_start.
+  bool running_ = false;
+  long t_ = 0;
 };
 
 }  // namespace ppconv::arch

@@ -4,7 +4,13 @@ namespace ppconv::arch {
 
 Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name), geo_(g) {
   in.init(g.Np);
-  out.init(g.Np);
+  en.init(g.Np);
+  i.init(g.Np);
+  j.init(g.Np);
+  k.init(g.Np);
+  u.init(g.Np);
+  w.init(g.Np);
+  s.init(g.Np);
   SC_HAS_PROCESS(Deskew);
   SC_METHOD(tick);
   sensitive << clk.pos();
@@ -19,7 +25,17 @@ void Deskew::tick() {
     if (!sample_enabled(geo_, e)) continue;
     lanes[size_t(mod(e.si, geo_.Np))] = e;  // distinct slots of one row: distinct lanes
   }
-  for (int n = 0; n < geo_.Np; ++n) out[size_t(n)].write(lanes[size_t(n)]);
+  for (int n = 0; n < geo_.Np; ++n) {
+    const Element& e = lanes[size_t(n)];
+    const bool on = sample_enabled(geo_, e);
+    en[size_t(n)].write(on);
+    i[size_t(n)].write(on ? e.si : 0);
+    j[size_t(n)].write(on ? e.sj : 0);
+    k[size_t(n)].write(on ? e.sk : 0);
+    u[size_t(n)].write(on ? e.u : 0);
+    w[size_t(n)].write(on ? e.w : 0);
+    s[size_t(n)].write(on ? uint32_t(e.v) : 0u);
+  }
   ++cycle_;
 }
 

@@ -13,8 +13,11 @@ namespace ppconv::arch {
 class Deskew : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_in<Element>> in{"in"};     // by convolution pipeline (bank)
-  sc_core::sc_vector<sc_core::sc_out<Element>> out{"out"};  // by rendering pipeline
+  sc_core::sc_vector<sc_core::sc_in<Element>> in{"in"};  // by convolution pipeline (bank)
+  // by rendering pipeline: enable, slot (i, j, k), ray (u, w), sample: plain signals
+  sc_core::sc_vector<sc_core::sc_out<bool>> en{"en"};
+  sc_core::sc_vector<sc_core::sc_out<int32_t>> i{"i"}, j{"j"}, k{"k"}, u{"u"}, w{"w"};
+  sc_core::sc_vector<sc_core::sc_out<uint32_t>> s{"s"};
 
   Deskew(sc_core::sc_module_name name, const Geometry& g);
   // The cycle the chains of the frame's last read arrived: the frame has drained through the

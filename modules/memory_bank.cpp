@@ -25,12 +25,12 @@ void MemoryBank::load(std::vector<MemoryBank*>& banks, const Geometry& g, const 
 
 void MemoryBank::tick() {
   const BankRequest& r = req.read();
-  Element e = r.coords;
   if (r.read) {
-    e.v = mem_[size_t(r.index)];
+    data.write(mem_[size_t(r.index)]);
     ++reads_;
+  } else {
+    data.write(0);
   }
-  data.write(e);
 }
 
 }  // namespace ppconv::arch

@@ -1,5 +1,5 @@
 // ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12): V^3/N_p words,
-// one access per T_m; the data leave one cycle after the request with the voxel's coordinates.
+// one access per T_m; the data leave one cycle after the request.
 #pragma once
 #include <systemc>
 
@@ -15,7 +15,7 @@ class MemoryBank : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<BankRequest> req{"req"};
-  sc_core::sc_out<Element> data{"data"};
+  sc_core::sc_out<uint32_t> data{"data"};
 
   MemoryBank(sc_core::sc_module_name name, int bank, const Geometry& g);
   // Stores the volume once across the banks (the host's load): voxel (x, y, z) of the V^3 cube

@@ -4,47 +4,57 @@
 
 namespace ppconv::arch {
 
-Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const std::string& mutation)
-    : sc_module(name), clk("clk", sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS)), geo(make_geometry(p.cfg, p.fz)) {
-  geo.mutation = mutation;
-  const int Np = geo.Np;
-  if (geo.M > kMaxLateral)
+static void check_taps(const Prepared& p) {
+  if (p.cfg.M > kMaxLateral)
     throw InputError(p.scene.file, "kernel.name",
-                     "M = " + std::to_string(geo.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral) + " taps");
-  shear = std::make_unique<ShearDDA>(geo, p.cfg, p.fz);
-  address_generator = std::make_unique<AddressGenerator>("address_generator", geo);
+                     "M = " + std::to_string(p.cfg.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral) + " taps");
+}
+
+Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const std::string& mutation)
+    : sc_module(name),
+      clk("clk", sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS)),
+      geo((check_taps(p), make_geometry(p.cfg, p.fz))),
+      shear((geo.mutation = mutation, std::make_unique<ShearDDA>(geo, p.cfg, p.fz))),
+      address_generator(std::make_unique<AddressGenerator>("address_generator", geo)),
+      core(std::make_unique<ComputeCore>("core", geo, *shear, p.cfg.fmt, table)),
+      compositor(std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h,
+                                              !table.on)),
+      pipe(core->pipe),
+      deskew(core->deskew) {
+  const int Np = geo.Np;
   bank.init(Np, [&](const char* n, size_t i) { return new MemoryBank(n, int(i), geo); });
-  pipe.init(Np, [&](const char* n, size_t i) {
-    return new ConvolutionPipeline(n, int(i), geo, *shear, p.cfg.fmt, table);
-  });
-  deskew = std::make_unique<Deskew>("deskew", geo);
-  compositor = std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h, !table.on);
   req.init(Np);
   voxel.init(Np);
-  lateral.init(Np);
-  sample.init(Np);
-  lane.init(Np);
-
+  lane_en.init(Np);
+  lane_i.init(Np);
+  lane_j.init(Np);
+  lane_k.init(Np);
+  lane_u.init(Np);
+  lane_w.init(Np);
+  lane_s.init(Np);
   address_generator->clk(clk);
-  deskew->clk(clk);
+  address_generator->frame_start(frame_start);
+  core->clk(clk);
+  core->frame_start(frame_start);
   compositor->clk(clk);
   for (int n = 0; n < Np; ++n) {
-    address_generator->req[size_t(n)](req[size_t(n)]);
-    bank[size_t(n)].clk(clk);
-    bank[size_t(n)].req(req[size_t(n)]);
-    bank[size_t(n)].data(voxel[size_t(n)]);
-    auto& pp = pipe[size_t(n)];
-    pp.clk(clk);
-    pp.voxel(voxel[size_t(n)]);
-    const int right = (n + 1) % Np, left = (n + Np - 1) % Np;  // a ring: neighbours only
-    pp.from_right(lateral[size_t(right)]);
-    pp.from_left(lateral[size_t(left)]);
-    ring_.emplace_back(right, left);
-    pp.lateral(lateral[size_t(n)]);
-    pp.sample(sample[size_t(n)]);
-    deskew->in[size_t(n)](sample[size_t(n)]);
-    deskew->out[size_t(n)](lane[size_t(n)]);
-    compositor->lane[size_t(n)](lane[size_t(n)]);
+    const size_t i = size_t(n);
+    address_generator->req[i](req[i]);
+    bank[i].clk(clk);
+    bank[i].req(req[i]);
+    bank[i].data(voxel[i]);
+    core->voxel[i](voxel[i]);
+    core->lane_en[i](lane_en[i]);
+    core->lane_i[i](lane_i[i]);
+    core->lane_j[i](lane_j[i]);
+    core->lane_k[i](lane_k[i]);
+    core->lane_u[i](lane_u[i]);
+    core->lane_w[i](lane_w[i]);
+    core->lane_s[i](lane_s[i]);
+    compositor->lane_en[i](lane_en[i]);
+    compositor->lane_u[i](lane_u[i]);
+    compositor->lane_w[i](lane_w[i]);
+    compositor->lane_s[i](lane_s[i]);
   }
   std::vector<MemoryBank*> banks;
   for (auto& b : bank) banks.push_back(&b);

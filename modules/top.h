@@ -1,6 +1,7 @@
-// ppconv — the architecture's top (Fig. 9): address generator, N_p memory banks, N_p
-// convolution pipelines on a ring, deskew and compositor, elaborated from the scene and wired
-// with signals; clocked at T_m.
+// ppconv — the architecture's top (Fig. 9): address generator, N_p memory banks, the compute
+// core (N_p convolution pipelines on a ring and the deskew) and the compositor with the base-plane
+// buffer, elaborated from the scene and wired with signals; clocked at T_m. The core's boundary
+// is plain signals (compute_core.h).
 #pragma once
 #include <systemc>
 
@@ -10,8 +11,7 @@
 #include "modules/address_generator.h"
 #include "modules/arch.h"
 #include "modules/compositor.h"
-#include "modules/convolution_pipeline.h"
-#include "modules/deskew.h"
+#include "modules/compute_core.h"
 #include "modules/memory_bank.h"
 #include "modules/shear_dda.h"
 #include "render.h"
@@ -27,27 +27,26 @@ class Top : public sc_core::sc_module {
   std::unique_ptr<ShearDDA> shear;
   std::unique_ptr<AddressGenerator> address_generator;
   sc_core::sc_vector<MemoryBank> bank{"bank"};
-  sc_core::sc_vector<ConvolutionPipeline> pipe{"pipe"};
-  std::unique_ptr<Deskew> deskew;
+  std::unique_ptr<ComputeCore> core;
   std::unique_ptr<Compositor> compositor;
+  sc_core::sc_vector<ConvolutionPipeline>& pipe;  // core->pipe
+  Deskew& deskew;                                 // core->deskew
 
+  // Signals outside the core, and the core's plain boundary.
   sc_core::sc_vector<sc_core::sc_signal<BankRequest>> req{"req_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Element>> voxel{"voxel_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Lateral>> lateral{"lateral_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Element>> sample{"sample_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Element>> lane{"lane_s"};
+  sc_core::sc_signal<bool> frame_start{"frame_start_s"};
+  sc_core::sc_vector<sc_core::sc_signal<uint32_t>> voxel{"voxel_s"};
+  sc_core::sc_vector<sc_core::sc_signal<bool>> lane_en{"lane_en_s"};
+  sc_core::sc_vector<sc_core::sc_signal<int32_t>> lane_i{"lane_i_s"}, lane_j{"lane_j_s"}, lane_k{"lane_k_s"};
+  sc_core::sc_vector<sc_core::sc_signal<int32_t>> lane_u{"lane_u_s"}, lane_w{"lane_w_s"};
+  sc_core::sc_vector<sc_core::sc_signal<uint32_t>> lane_s{"lane_s_s"};
 
-  // Cycles from the first request to the last composited sample of the frame (upper bound
-  // used to run the simulation): preamble + V^3/N_p + latency.
+  // Cycles from the first request to the frame's end (upper bound used to run the simulation):
+  // preamble + V^3/N_p + latency.
   long frame_cycles_bound() const;
   // What was elaborated, counted from the modules: multipliers and adders (one each per stage),
   // delay-line bits, bank words.
   nlohmann::json resources() const;
-  // Which pipelines each pipeline's lateral inputs are bound to (the ring test).
-  std::vector<std::pair<int, int>> ring() const { return ring_; }
-
- private:
-  std::vector<std::pair<int, int>> ring_;  // (right neighbour, left neighbour) of each pipe
 };
 
 }  // namespace ppconv::arch

@@ -29,9 +29,7 @@ struct Expected : FixedSampleSink {
 class Checker : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_in<Element>> lane{"lane"};
-  Checker(sc_core::sc_module_name n, const Geometry& g, Expected* e) : sc_module(n), geo_(g), exp_(e) {
-    lane.init(g.Np);
+  Checker(sc_core::sc_module_name n, Top& top, Expected* e) : sc_module(n), top_(top), geo_(top.geo), exp_(e) {
     SC_HAS_PROCESS(Checker);
     SC_METHOD(tick);
     sensitive << clk.pos();
@@ -44,20 +42,23 @@ class Checker : public sc_core::sc_module {
  private:
   void tick() {
     for (int n = 0; n < geo_.Np && !mismatch; ++n) {
-      const Element& e = lane[size_t(n)].read();
-      if (!sample_enabled(geo_, e)) continue;
+      const size_t l = size_t(n);
+      if (!top_.lane_en[l].read()) continue;
+      const int i = top_.lane_i[l].read(), j = top_.lane_j[l].read(), k = top_.lane_k[l].read();
+      const int u = top_.lane_u[l].read(), w = top_.lane_w[l].read();
+      const int64_t v = top_.lane_s[l].read();
       ++checked;
-      std::ostringstream os;
-      const bool inside = e.sk >= 0 && e.sk < geo_.N[kK];
-      const size_t at = inside ? exp_->at(e.si, e.sj, e.sk) : 0;
+      const bool inside = i >= 0 && j >= 0 && k >= 0 && i < geo_.N[kI] && j < geo_.N[kJ] && k < geo_.N[kK];
+      const size_t at = inside ? exp_->at(i, j, k) : 0;
       const int32_t want = inside ? exp_->s[at] : -1;
       const int32_t want_uw = inside ? exp_->uw[at] : 0;
-      if (want != e.v || want_uw != ((e.w << 16) | e.u)) {
-        os << "lane " << n << " sample (i,j,k)=(" << e.si << "," << e.sj << "," << e.sk << ") cycle " << cycle_
+      if (want != v || want_uw != ((w << 16) | u)) {
+        std::ostringstream os;
+        os << "rendering pipeline " << n << " sample (i,j,k)=(" << i << "," << j << "," << k << ") cycle " << cycle_
            << ": expected ";
         if (want < 0) os << "no sample";
         else os << "0x" << std::hex << want << std::dec << " ray (" << (want_uw & 0xffff) << "," << (want_uw >> 16) << ")";
-        os << ", got 0x" << std::hex << e.v << std::dec << " ray (" << e.u << "," << e.w << ")";
+        os << ", got 0x" << std::hex << v << std::dec << " ray (" << u << "," << w << ")";
         message = os.str();
         mismatch = true;
         sc_core::sc_stop();
@@ -67,6 +68,7 @@ class Checker : public sc_core::sc_module {
     }
     ++cycle_;
   }
+  Top& top_;
   const Geometry& geo_;
   Expected* exp_;
   long cycle_ = 0;
@@ -88,9 +90,8 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
     auto g = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer, exp.get());
     golden_samples = g.samples;
     golden_base = std::move(g.baseplane);
-    checker = std::make_unique<Checker>("checker", top.geo, exp.get());
+    checker = std::make_unique<Checker>("checker", top, exp.get());
     checker->clk(top.clk);
-    for (int n = 0; n < top.geo.Np; ++n) checker->lane[size_t(n)](top.lane[size_t(n)]);
   }
   std::unique_ptr<WaveProbe> probe;
   if (!opt.waves.path.empty()) {
@@ -109,7 +110,7 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   // The frame ends when the chains of its last read have left the deskew and been composited
   // (the compositor takes them one cycle later); cycles count from the first clock edge, the
   // address generator's first request.
-  r.cycles = top.deskew->frame_end() + 2;
+  r.cycles = top.deskew.frame_end() + 2;
   if (top.compositor->last_cycle() >= r.cycles) r.cycles = top.compositor->last_cycle() + 1;  // cannot happen
   r.latency = r.cycles - r.read_cycles;
   if (checker) {

@@ -29,7 +29,7 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, Top& top, const WaveOptions& 
     const std::string pp = "top.pipe[" + std::to_string(n) + "]";
     sample_.push_back(w_->add_int(pp + ".sample", 17, false));
     sample_en_.push_back(w_->add_bool(pp + ".sample_en"));
-    lane_.push_back(w_->add_int("top.deskew.lane[" + std::to_string(n) + "]", 17, false));
+    lane_.push_back(w_->add_int("top.deskew.lane[" + std::to_string(n) + "]", 18, true));
     std::array<GroupHandles, 3> gh;
     for (int a = 0; a < 3; ++a) {
       const std::string base = pp + "." + gname[a] + ".";
@@ -85,11 +85,11 @@ void WaveProbe::tick() {
   for (int n = 0; n < g.Np; ++n) {
     const BankRequest& r = top_.req[size_t(n)].read();
     w_->set(bank_index_[size_t(n)], r.read ? r.index : -1);
-    w_->set(bank_data_[size_t(n)], top_.voxel[size_t(n)].read().v);
-    const Element& out = top_.sample[size_t(n)].read();
+    w_->set(bank_data_[size_t(n)], top_.voxel[size_t(n)].read());
+    const Element& out = top_.core->sample[size_t(n)].read();
     w_->set(sample_[size_t(n)], out.v);
     w_->set(sample_en_[size_t(n)], sample_enabled(g, out));
-    w_->set(lane_[size_t(n)], top_.lane[size_t(n)].read().v);
+    w_->set(lane_[size_t(n)], top_.lane_en[size_t(n)].read() ? int64_t(top_.lane_s[size_t(n)].read()) : -1);
     for (int a = 0; a < 3; ++a) {
       const ConvolutionGroup& grp = top_.pipe[size_t(n)].group(Axis(a));
       const GroupHandles& h = groups_[size_t(n)][size_t(a)];

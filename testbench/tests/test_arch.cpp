@@ -179,8 +179,8 @@ TEST(Ring, LateralLinksBindOnlyTheTwoNeighbours) {
       auto* left = top.pipe[size_t(n)].from_left.get_interface();
       int r = -1, l = -1;
       for (int m = 0; m < 8; ++m) {
-        if (right == &top.lateral[size_t(m)]) r = m;
-        if (left == &top.lateral[size_t(m)]) l = m;
+        if (right == &top.core->lateral[size_t(m)]) r = m;
+        if (left == &top.core->lateral[size_t(m)]) l = m;
       }
       links.push_back({r, l});
     }
