@@ -12,7 +12,7 @@ BankRequest address_of(const Geometry& g, long t, int p) {
   const int m = cyc * g.Np + p;
   const int vi = mod(long(m) - g.rot(row, k), g.V);
   Element& e = r.coords;
-  e.m = m;
+  e.m = int16_t(m);
   e.vi = int16_t(vi);
   e.vr = int16_t(row);
   e.vk = int16_t(k);

@@ -96,20 +96,25 @@ Geometry make_geometry(const Config& cfg, const Factorization& fz);
 // resampling position: the slot it serves) and the slot tags of the groups done so far.
 struct Element {
   int64_t v = 0;      // value: voxel, a, b or s
-  bool valid = false; // from a real read (not preamble or drain): "-" in Tables 1 and 2
-  bool live = false;  // on the stream (the address generator's, preamble and drain included)
-  bool last = false;  // started by the frame's last read: its exit ends the frame
   int32_t id = -1;    // tag of the voxel read that started it (Table 3 tracking)
-  int32_t m = 0;      // skew index of the chain's own element
+  int16_t m = 0;      // skew index of the chain's own element
   int16_t vi = 0, vr = 0, vk = 0;  // virtual coordinates (after a group: of its slot)
-  int16_t si = 0, sj = 0, sk = 0;  // real slots of the groups done
   int16_t ph = 0;                  // partial sums: weight phase of the group's slot
-  int32_t u = 0, w = 0;            // base-plane ray of the i and j slots
-  bool ei = false, ej = false, ek = false;  // slot enabled along i, j; k in range
+  int16_t u = 0, w = 0;            // base-plane ray of the i and j slots
+  bool valid : 1;  // from a real read (not preamble or drain): "-" in Tables 1 and 2
+  bool live : 1;   // on the stream (the address generator's, preamble and drain included)
+  bool last : 1;   // started by the frame's last read: its exit ends the frame
+  bool ei : 1, ej : 1, ek : 1;  // slot enabled along i, j; k in range
+  Element() : valid(false), live(false), last(false), ei(false), ej(false), ek(false) {}
   bool operator==(const Element& o) const {
-    return v == o.v && valid == o.valid && live == o.live && last == o.last && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk &&
-           si == o.si && sj == o.sj && sk == o.sk && ph == o.ph && u == o.u && w == o.w && ei == o.ei && ej == o.ej && ek == o.ek;
+    return v == o.v && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk && ph == o.ph && u == o.u &&
+           w == o.w && valid == o.valid && live == o.live && last == o.last && ei == o.ei && ej == o.ej && ek == o.ek;
   }
 };
+// The real slots of a chain's groups (the slot along i, j from the virtual coordinates; k is
+// never reversed).
+inline int slot_i(const Geometry& g, const Element& e) { return g.real_slot(e.vi); }
+inline int slot_j(const Geometry& g, const Element& e) { return g.real_slot(e.vr); }
+inline int slot_k(const Element& e) { return e.vk; }
 
 }  // namespace ppconv::arch

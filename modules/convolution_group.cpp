@@ -35,8 +35,7 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       const int vslot = mod(long(own.vi) - g.off_v, g.V);
       const SlotInfo s = shear_.slot(kI, g.real_slot(vslot), own.vk);
       c.vi = int16_t(vslot);
-      c.si = int16_t(s.slot);
-      c.u = int32_t(s.ray);
+      c.u = int16_t(s.ray);
       c.ei = s.enabled && own.live;
       c.ph = int16_t(s.phase);
       break;
@@ -47,15 +46,14 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       const SlotInfo s = shear_.slot(kJ, g.real_slot(vslot), kk);
       c.vr = int16_t(vslot);
       c.vk = int16_t(kk);
-      c.sj = int16_t(s.slot);
-      c.w = int32_t(s.ray);
+      c.w = int16_t(s.ray);
       c.ej = s.enabled && own.live;
       c.ph = int16_t(s.phase);
       break;
     }
     case kK: {
       const int vslot = own.vk - g.off_vk;
-      c.vk = c.sk = int16_t(vslot);
+      c.vk = int16_t(vslot);
       c.ek = own.live && vslot >= 0 && vslot < g.N[kK];
       c.ph = int16_t(shear_.k_phase());
       break;
@@ -72,10 +70,10 @@ int64_t ConvolutionGroup::weight(const Element& c, int s) const {
   }
   const Geometry& g = geo_;
   const int l = g.tap_of_stage(s, axis_);
-  const int slot = axis_ == kI ? c.si : axis_ == kJ ? c.sj : c.sk;
+  const int slot = axis_ == kI ? slot_i(g, c) : axis_ == kJ ? slot_j(g, c) : slot_k(c);
   const int pos = slot + g.off + l;
   if (pos < 0 || pos >= g.N[axis_]) return 0;  // taps outside the volume read 0
-  const int slice = axis_ == kK ? c.sk : c.vk;
+  const int slice = c.vk;
   return shear_.weights(c.ph, slice)[l];
 }
 
@@ -84,12 +82,10 @@ int64_t ConvolutionGroup::weight(const Element& c, int s) const {
 static void take_tags(Element* c, const Element& t, Axis axis) {
   if (axis == kI) return;
   c->vi = t.vi;
-  c->si = t.si;
   c->u = t.u;
   c->ei = t.ei;
   if (axis == kK) {
     c->vr = t.vr;
-    c->sj = t.sj;
     c->w = t.w;
     c->ej = t.ej;
   }

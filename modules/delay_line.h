@@ -17,16 +17,25 @@ class DelayLine {
   const std::string& name() const { return name_; }
   // One clock: returns the element that entered length() cycles ago, takes `in`.
   Element step(const Element& in) {
-    last_in_ = in;
-    if (buf_.empty()) return last_out_ = in;
+    last_in_ = {in.id, in.valid};
+    if (buf_.empty()) {
+      last_out_ = last_in_;
+      return in;
+    }
     Element out = buf_[pos_];
     buf_[pos_] = in;
     if (++pos_ == buf_.size()) pos_ = 0;
-    return last_out_ = out;
+    last_out_ = {out.id, out.valid};
+    return out;
   }
-  // The line's input and output in the last clock (its ports, for tag tracking: Table 3).
-  const Element& last_in() const { return last_in_; }
-  const Element& last_out() const { return last_out_; }
+  // The tags at the line's input and output in the last clock (its ports, for tag tracking:
+  // Table 3).
+  struct Tag {
+    int32_t id = -1;
+    bool valid = false;
+  };
+  const Tag& last_in() const { return last_in_; }
+  const Tag& last_out() const { return last_out_; }
   // The element that will leave at the next step (the line's output register).
   const Element& head() const { return buf_[pos_]; }
   void reset() {
@@ -39,7 +48,7 @@ class DelayLine {
   std::string name_;
   std::vector<Element> buf_;
   size_t pos_ = 0;
-  Element last_in_, last_out_;
+  Tag last_in_, last_out_;
 };
 
 }  // namespace ppconv::arch

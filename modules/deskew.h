@@ -32,7 +32,8 @@ class Deskew : public sc_core::sc_module {
 
 // An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).
 inline bool sample_enabled(const Geometry& g, const Element& e) {
-  return e.ei && e.ej && e.ek && e.si >= 0 && e.si < g.N[kI] && e.sj >= 0 && e.sj < g.N[kJ];
+  const int i = slot_i(g, e), j = slot_j(g, e);
+  return e.ei && e.ej && e.ek && i >= 0 && i < g.N[kI] && j >= 0 && j < g.N[kJ];
 }
 
 }  // namespace ppconv::arch

@@ -34,7 +34,7 @@ struct BankRequest {
 };
 
 inline std::ostream& operator<<(std::ostream& os, const Element& e) {
-  return os << "{v=" << e.v << " slot=(" << e.si << "," << e.sj << "," << e.sk << ")}";
+  return os << "{v=" << e.v << " at=(" << e.vi << "," << e.vr << "," << e.vk << ")}";
 }
 inline std::ostream& operator<<(std::ostream& os, const Lateral&) { return os << "{lateral}"; }
 inline std::ostream& operator<<(std::ostream& os, const BankRequest& r) { return os << "{read=" << r.read << " index=" << r.index << "}"; }

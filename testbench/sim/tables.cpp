@@ -184,7 +184,7 @@ json table2() {
     json rows = json::array();
     auto pos = [&](const Element& chain, const Element& at) -> json {
       if (!chain.valid || !at.valid) return json{"-", "-"};
-      return json{std::to_string(chain.si) + std::to_string(g.real(chain.vr)) + std::to_string(chain.vk),
+      return json{std::to_string(slot_i(g, chain)) + std::to_string(g.real(chain.vr)) + std::to_string(chain.vk),
                   coords(g, at, "\u2020")};
     };
     // The rows the paper prints: W0-A,B and W0-a,b from time 1, W1-a,b from 2, W2-a,b at 4.
@@ -210,7 +210,8 @@ namespace {
 struct Track {
   int32_t id = -1;
   long in = -1, out = -1;
-  void see(const Element& i, const Element& o, long cycle) {
+  template <class In, class Out>
+  void see(const In& i, const Out& o, long cycle) {
     if (id < 0 && i.valid && i.id >= 0) id = i.id, in = cycle;
     if (id >= 0 && out < 0 && o.valid && o.id == id && cycle > in - 1) out = cycle;
   }

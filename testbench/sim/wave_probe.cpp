@@ -93,7 +93,7 @@ void WaveProbe::tick() {
     for (int a = 0; a < 3; ++a) {
       const ConvolutionGroup& grp = top_.pipe[size_t(n)].group(Axis(a));
       const GroupHandles& h = groups_[size_t(n)][size_t(a)];
-      auto slot = [&](const Element& e) { return a == kI ? e.si : a == kJ ? e.sj : e.sk; };
+      auto slot = [&](const Element& e) { return a == kI ? slot_i(g, e) : a == kJ ? slot_j(g, e) : slot_k(e); };
       auto where = [&](const Element& e) { return a == kI ? g.real(e.vi) : a == kJ ? g.real(e.vr) : e.vk; };
       w_->set(h.D, grp.own_delayed().v);
       w_->set(h.A0, slot(grp.chain0()));
