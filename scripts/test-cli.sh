@@ -352,7 +352,7 @@ done <"$T/scenes.txt"
 run --help
 check "--help exits 0" test "$rc" -eq 0
 subs=$(awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } on && /^$/ { on = 0 }' "$T/out.txt")
-for s in render compare scenes; do
+for s in render compare scenes table; do
   check "--help lists the $s subcommand" grep -qx "$s" <<<"$subs"
 done
 for s in $subs; do
@@ -360,6 +360,49 @@ for s in $subs; do
   check "$s --help exits 0" test "$rc" -eq 0
   check "$s --help prints a usage" grep -q "Usage:" "$T/out.txt"
 done
+
+# ------------------------------------------------------------------- the cycle level, waves, tables
+run render base.toml --level cycle --out "$T/o-cycle"
+check "render --level cycle exits 0 (cross-checked bit-exact)" test "$rc" -eq 0
+json_checks "$T/o-cycle/report.json" "cycle report: level cycle | j['level'] == 'cycle'
+cycle report: cycles = V^3/N_p + L | j['cycles'] == j['frame']['read_cycles'] + j['frame']['latency_L'] and j['frame']['read_cycles'] == j['config']['V'] ** 3 // j['config']['Np']
+cycle report: cross-check bit-exact | j['cross_check']['result'] == 'bit-exact'
+cycle report: resources counted from the elaborated modules | j['resources']['source'] == 'elaborated modules' and j['resources']['multipliers'] == 3 * j['config']['M'] * j['config']['Np']
+cycle report: no SystemC errors or warnings | j['sc_reports'] == {'errors': 0, 'warnings': 0}
+cycle report: cycles_per_s | j['cycles_per_s'] > 0"
+run render base.toml --level cycle --out "$T/o-waves" --waves "$T/o-waves/w.fst" --waves-window 10:40 --waves-scope 'top.pipe[1]'
+check "--waves exits 0" test "$rc" -eq 0
+check "--waves writes the dump" test -s "$T/o-waves/w.fst"
+check "--waves writes the GTKWave save file beside it" test -s "$T/o-waves/w.gtkw"
+check "the save file names the dump relative to its folder" grep -qx '\[dumpfile\] "w.fst"' "$T/o-waves/w.gtkw"
+check "the save file groups pipe[1]'s stages" grep -qx -- '-pipe\[1\] i_group' "$T/o-waves/w.gtkw"
+check "the scope leaves out the other pipelines" test -z "$(grep -F 'top.pipe[0]' "$T/o-waves/w.gtkw")"
+check "the run prints the gtkwave command" grep -qF "gtkwave $T/o-waves/w.fst $T/o-waves/w.gtkw" "$T/out.txt"
+expect_bad "--waves to a .txt file" "$T/o-wbad" w.txt --waves -- render base.toml --level cycle --waves w.txt --out "$T/o-wbad"
+expect_bad "--waves-window without a colon" "$T/o-wwin" --waves-window -- \
+  render base.toml --level cycle --waves "$T/o-wwin/w.fst" --waves-window 40 --out "$T/o-wwin"
+expect_bad "--waves-window LAST < FIRST" "$T/o-wwin2" --waves-window -- \
+  render base.toml --level cycle --waves "$T/o-wwin2/w.fst" --waves-window 40:10 --out "$T/o-wwin2"
+expect_bad "--waves-scope without --waves" "$T/o-wscope" --waves -- render base.toml --waves-scope top --out "$T/o-wscope"
+expect_bad "--waves at a golden level" "$T/o-wgold" --waves -- \
+  render base.toml --level golden-float --waves "$T/o-wgold/w.fst" --out "$T/o-wgold"
+
+run table 1 --json
+check "table 1 --json exits 0" test "$rc" -eq 0
+json_checks "$T/out.txt" "table 1 --json: 80 cells {time, location, pipe, value} | len(j) == 80 and all(set(c) == {'time', 'location', 'pipe', 'value'} for c in j)
+table 1 --json: W0-D values are one string, W_s-c three | all(len(c['value']) == (1 if c['location'] == 'W0-D' else 3) for c in j)"
+run table 2 --json
+json_checks "$T/out.txt" "table 2 --json: values are [resampling, sheared] | len(j) == 48 and all(len(c['value']) == 2 for c in j) and j[0]['value'] == ['100', '0\u20200\u20200\u2020']"
+run table 3 --V 8 --Np 4 --json
+json_checks "$T/out.txt" "table 3 --V 8 --Np 4 --json: one row with the four delays | len(j) == 1 and {'V', 'Np', 'j_delay', 'k_delay', 'left_folding_delay', 'folding_delay'} <= set(j[0]) and (j[0]['j_delay'], j[0]['k_delay'], j[0]['left_folding_delay'], j[0]['folding_delay']) == (2, 16, 2, 1)"
+run table 4 --json --memory-cycle-ns 8
+json_checks "$T/out.txt" "table 4 --json: 18 entries {frames_per_s, Np, Vmax} | len(j) == 18 and all({'frames_per_s', 'Np', 'Vmax'} <= set(c) for c in j)"
+run table 5
+check "table 5 exits 2" test "$rc" -eq 2
+check "table 5: one line" one_line "$T/err.txt"
+run table 3 --V 10 --Np 4
+check "table 3 with N_p not dividing V exits 2" test "$rc" -eq 2
+check "table 3 with N_p not dividing V: one line" one_line "$T/err.txt"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
