@@ -1,13 +1,17 @@
 #include "sim/wave_probe.h"
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/image_io.h"
 
 namespace ppconv {
 
 using namespace arch;
 
 WaveProbe::WaveProbe(sc_core::sc_module_name name, Top& top, const WaveOptions& opt, double cycle_ns)
-    : sc_module(name), top_(top), w_((std::filesystem::create_directories(
+    : sc_module(name), top_(top), first_(opt.first), w_((std::filesystem::create_directories(
                                           std::filesystem::absolute(opt.path).parent_path()),
                                       std::make_unique<WaveWriter>(opt.path, cycle_ns))) {
   const Geometry& g = top.geo;
@@ -115,6 +119,21 @@ std::string WaveProbe::finish() {
   const std::filesystem::path dump(w_->path());
   const std::string gtkw = (dump.parent_path() / (dump.stem().string() + ".gtkw")).string();
   write_gtkw(gtkw, dump.string(), gtkw_groups_);
+  // Open at the window's first cycle, zoomed to a few pixels per cycle.
+  std::ifstream in(gtkw);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string body = text.str();
+  const auto at = body.find("[dumpfile]");
+  const auto eol = at == std::string::npos ? std::string::npos : body.find('\n', at);
+  if (eol != std::string::npos) {
+    const uint64_t t0 = w_->time_of(first_);
+    std::string view = "[timestart] " + std::to_string(t0) + "\n*-5.000000 " + std::to_string(t0);
+    for (int x = 0; x < 25; ++x) view += " -1";
+    body.insert(eol + 1, view + "\n");
+    write_text_atomic(gtkw, body);
+  }
   return gtkw;
 }
 

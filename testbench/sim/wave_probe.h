@@ -45,6 +45,7 @@ class WaveProbe : public sc_core::sc_module {
     std::vector<int> c, a, b, sel;
   };
   arch::Top& top_;
+  uint64_t first_ = 0;
   std::unique_ptr<WaveWriter> w_;
   int ag_cycle_, ag_slice_, ag_row_, ag_g_, comp_samples_;
   std::vector<int> bank_index_, bank_data_, sample_, sample_en_, lane_;
