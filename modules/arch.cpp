@@ -21,11 +21,9 @@ Geometry make_geometry(const Config& cfg, const Factorization& fz) {
   if (g.M > 1 && g.A < 1) g.A = 1;
   g.cycles_per_row = g.V / g.Np;
   g.cycles_per_slice = long(g.V) * g.V / g.Np;
-  g.preamble_slices = -g.off_vk;
   g.axis_obj[kI] = fz.axis_i;
   g.axis_obj[kJ] = fz.axis_j;
   g.axis_obj[kK] = fz.axis_k;
-  for (int a = 0; a < 3; ++a) g.dims_obj[a] = fz.dims[a];
   return g;
 }
 

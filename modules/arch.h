@@ -47,9 +47,7 @@ struct Geometry {
   int A = 1;                // folds of the worst pipeline: ceil((M-1)/N_p)
   int cycles_per_row = 1;   // V / N_p
   long cycles_per_slice = 1;  // V^2 / N_p
-  int preamble_slices = 0;  // -off_v: chains of slot slice 0 start one slice before the frame
   int axis_obj[3] = {0, 1, 2};  // object axis of i, j, k
-  int dims_obj[3] = {0, 0, 0};
   bool mirror_k = false;
   // A deliberate fault for the regression that must fail (test_arch's mutation tests): one of
   // j_delay+1, j_delay-1, k_delay+1, k_delay-1, left_folding+1, left_folding-1, folding+1,
@@ -99,7 +97,7 @@ struct Element {
   int32_t id = -1;    // tag of the voxel read that started it (Table 3 tracking)
   int16_t m = 0;      // skew index of the chain's own element
   int16_t vi = 0, vr = 0, vk = 0;  // virtual coordinates (after a group: of its slot)
-  int16_t ph = 0;                  // partial sums: weight phase of the group's slot
+  uint16_t ph = 0;                 // partial sums: weight phase of the group's slot
   int16_t u = 0, w = 0;            // base-plane ray of the i and j slots
   bool valid : 1;  // from a real read (not preamble or drain): "-" in Tables 1 and 2
   bool live : 1;   // on the stream (the address generator's, preamble and drain included)

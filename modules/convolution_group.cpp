@@ -37,7 +37,7 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       c.vi = int16_t(vslot);
       c.u = int16_t(s.ray);
       c.ei = s.enabled && own.live;
-      c.ph = int16_t(s.phase);
+      c.ph = uint16_t(s.phase);
       break;
     }
     case kJ: {
@@ -48,14 +48,14 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
       c.vk = int16_t(kk);
       c.w = int16_t(s.ray);
       c.ej = s.enabled && own.live;
-      c.ph = int16_t(s.phase);
+      c.ph = uint16_t(s.phase);
       break;
     }
     case kK: {
       const int vslot = own.vk - g.off_vk;
       c.vk = int16_t(vslot);
       c.ek = own.live && vslot >= 0 && vslot < g.N[kK];
-      c.ph = int16_t(shear_.k_phase());
+      c.ph = uint16_t(shear_.k_phase());
       break;
     }
   }

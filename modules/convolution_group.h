@@ -33,7 +33,6 @@ struct TableMode {
 
 class ConvolutionGroup {
  public:
-  static constexpr int kMaxM = 33;
   ConvolutionGroup(const std::string& name, Axis axis, int pipe, const Geometry& g, const ShearDDA& shear,
                    GroupFormat fmt, TableMode table = {});
   // One clock. own: this cycle's element entering the group in this pipeline (from the bank or

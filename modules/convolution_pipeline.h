@@ -29,7 +29,6 @@ class ConvolutionPipeline : public sc_core::sc_module {
   ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g, const ShearDDA& shear,
                       const Formats& fmt, TableMode table = {});
   int bank() const { return n_; }
-  int virtual_index() const { return p_; }
   ConvolutionGroup& group(Axis a) { return *groups_[a]; }
   const ConvolutionGroup& group(Axis a) const { return *groups_[a]; }
   int latency() const;  // voxel in -> sample out

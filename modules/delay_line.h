@@ -36,12 +36,6 @@ class DelayLine {
   };
   const Tag& last_in() const { return last_in_; }
   const Tag& last_out() const { return last_out_; }
-  // The element that will leave at the next step (the line's output register).
-  const Element& head() const { return buf_[pos_]; }
-  void reset() {
-    std::fill(buf_.begin(), buf_.end(), Element{});
-    pos_ = 0;
-  }
   size_t bits(int value_bits) const { return buf_.size() * size_t(value_bits); }
 
  private:

@@ -21,7 +21,6 @@ class MemoryBank : public sc_core::sc_module {
   // Stores the volume once across the banks (the host's load): voxel (x, y, z) of the V^3 cube
   // goes to bank n_p at index i_p; the padding is 0.
   static void load(std::vector<MemoryBank*>& banks, const Geometry& g, const Volume& vol);
-  std::vector<uint16_t>& words() { return mem_; }
   uint64_t words_count() const { return mem_.size(); }
   uint64_t reads() const { return reads_; }
 

@@ -1,7 +1,9 @@
-// ppconv — the shear block (paper section 5.2): per pipeline it generates the resampling
-// position (the ray a voxel slot serves, and the weight phase) and the sheared position of each
-// voxel with DDAs: per slice the host loads the DDA constants (format.h step 2); along a row the
-// DDA of pipeline p steps by N_p slots per cycle with one add (T += N_p D), no multiply.
+// ppconv — the shear block (paper section 5.2): it generates the resampling position (the ray a
+// voxel slot serves, and the weight phase) of each slot with DDAs: per slice the host loads the
+// DDA constants (format.h step 2); along a row the DDA of pipeline p steps by N_p slots per
+// cycle with one add (T += N_p D), no multiply. slot() returns T0 + i D directly, which that
+// add reaches exactly (integers; test ShearDDA.IncrementalStepsReachTheDirectValue). One
+// ShearDDA holds the per-slice constants all pipelines share.
 // The weight generator turns a phase into the M stage weights (format.h step 3).
 #pragma once
 #include <vector>

@@ -6,7 +6,7 @@ namespace ppconv::arch {
 
 static void check_taps(const Prepared& p) {
   if (p.cfg.M > kMaxLateral)
-    throw InputError(p.scene.file, "kernel.name",
+    throw InputError(p.scene.file, p.cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
                      "M = " + std::to_string(p.cfg.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral) + " taps");
 }
 

@@ -1,6 +1,7 @@
 #include "render.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -152,10 +153,14 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
 }
 
 void write_outputs(const Prepared& p, const RenderRun& r, const std::string& dir) {
-  std::filesystem::create_directories(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir, "--out", "cannot create the output folder (" + (ec ? ec.message() : "not a folder") + ")");
+  if (access(dir.c_str(), W_OK) != 0) throw InputError(dir, "--out", "the output folder is not writable");
   const auto path = [&](const char* n) { return (std::filesystem::path(dir) / n).string(); };
   write_exr(r.final_image, path("final.exr"));
-  // The ray caster has no base plane: its baseplane.exr is the final image's size, empty.
+  // The ray caster has no base plane: its baseplane.exr is a 1x1 placeholder.
   write_exr(r.baseplane.width ? r.baseplane : Image(1, 1), path("baseplane.exr"));
   write_png(r.final_image, path("final.png"));
   write_text_atomic(path("report.json"), make_report(p, r).dump(2) + "\n");

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   render->add_option("SCENE", scene, "scene file (TOML) or builtin:NAME (see `ppconv scenes`)")->required();
   render->add_option("--level", level,
-                     "model level: golden-float, golden-fixed, raycast (default: the scene's render.level, "
-                     "golden-float)");
+                     "model level: golden-float, golden-fixed, raycast, tlm, cycle (default: the scene's "
+                     "render.level, golden-float)");
   render->add_option("--out", out, "output folder (created if missing)")->capture_default_str();
   render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
   render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
@@ -179,6 +179,8 @@ int main(int argc, char** argv) {
     if (*compare) return cmd_compare(ia, ib, max_rmse, json);
     if (*table) {
       if ((tV > 0) != (tNp > 0)) throw ppconv::InputError("--V", "--Np", "Table 3 needs both --V and --Np");
+      if (!(tm > 0) || !std::isfinite(tm) || tm > 1e6)
+        throw ppconv::InputError("--memory-cycle-ns", "--memory-cycle-ns", "must be a positive number of ns");
       if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024))
         throw ppconv::InputError("--V", "--Np", "N_p must divide V (V <= 1024)");
       nlohmann::json t = table_n == 1   ? ppconv::table1()

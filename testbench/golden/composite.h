@@ -48,9 +48,9 @@ class FixedCompositor {
     return img;
   }
   int width() const { return w_; }
-  int height() const { return h_; }
   int64_t alpha_acc(int u, int w) const { return acc_a_[size_t(w) * w_ + u]; }
   const std::array<int64_t, 3>& color_acc(int u, int w) const { return acc_c_[size_t(w) * w_ + u]; }
+  int height() const { return h_; }
 
  private:
   Formats fm_;

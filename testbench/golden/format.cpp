@@ -25,7 +25,7 @@ void Formats::validate(const std::string& file) const {
                        std::to_string(v) + " is out of range " + std::to_string(lo) + ".." + std::to_string(hi));
   };
   check(weight_frac_bits, 2, 20, "weight_frac_bits");
-  check(phase_bits, 1, 16, "phase_bits");
+  check(phase_bits, 1, 12, "phase_bits");
   check(guard_bits, 0, 12, "guard_bits");
   if (guard_bits > weight_frac_bits)
     throw InputError(file, "format.guard_bits", "must not exceed format.weight_frac_bits");

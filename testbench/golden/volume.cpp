@@ -11,7 +11,7 @@ namespace ppconv {
 
 Volume load_raw(const std::string& path, std::array<int, 3> dims, int bits, const std::string& scene_file) {
   for (int d : dims)
-    if (d < 1 || d > 4096) throw InputError(scene_file, "volume.dims", "each dimension must be in 1..4096");
+    if (d < 1 || d > 1024) throw InputError(scene_file, "volume.dims", "each dimension must be in 1..1024");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(scene_file, "volume.path", "cannot open raw volume '" + path + "'");
   const auto size = static_cast<uint64_t>(in.tellg());
@@ -55,7 +55,7 @@ Volume load_den(const std::string& path, const std::string& scene_file) {
   const uint32_t b0 = h[58], b1 = h[59], b2 = h[60], b3 = h[61];
   const uint32_t map_length = swap ? (b0 << 24 | b1 << 16 | b2 << 8 | b3) : (b3 << 24 | b2 << 16 | b1 << 8 | b0);
   for (int d : len)
-    if (d < 1 || d > 4096) throw InputError(scene_file, "volume.path", "'" + path + "' has bad dimensions in its header");
+    if (d < 1 || d > 1024) throw InputError(scene_file, "volume.path", "'" + path + "' has dimensions outside 1..1024 in its header");
   const uint64_t n = uint64_t(len[0]) * len[1] * len[2];
   if (map_length != n) throw InputError(scene_file, "volume.path", "'" + path + "' has an inconsistent header");
   if (size != sizeof h + n)

@@ -20,7 +20,7 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   if (c.V < side)
     throw InputError(file, "hardware.V", "V = " + std::to_string(c.V) + " is smaller than the volume's largest side " +
                                              std::to_string(side));
-  if (c.V > 4096) throw InputError(file, "hardware.V", "V is out of range (at most 4096)");
+  if (c.V > 1024) throw InputError(file, "hardware.V", "V = " + std::to_string(c.V) + " is out of range (at most 1024)");
   if (c.V % c.Np != 0)
     throw InputError(file, "hardware.pipelines", "N_p = " + std::to_string(c.Np) + " does not divide the padded V = " +
                                                      std::to_string(c.V));

@@ -86,7 +86,7 @@ struct Reader {
     for (int i = 0; i < 3; ++i) {
       auto v = (*a)[i].as_integer();
       if (!v) fail(sec + "." + key, "must be an array of three integers");
-      if (v->get() < 1 || v->get() > 4096) fail(sec + "." + key, "each entry must be in 1..4096");
+      if (v->get() < 1 || v->get() > 1024) fail(sec + "." + key, "each entry must be in 1..1024");
       r[i] = int(v->get());
     }
     return r;
@@ -171,7 +171,7 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   v.name = r.str("volume", "name", v.name);
   if (const auto* n = r.node("volume", "size"); n && n->as_integer()) {  // a single side for a cube
     const auto side = n->as_integer()->get();
-    if (side < 1 || side > 4096) r.fail("volume.size", "must be in 1..4096");
+    if (side < 1 || side > 1024) r.fail("volume.size", "must be in 1..1024");
     v.size = {int(side), int(side), int(side)};
   } else {
     v.size = r.int3("volume", "size", v.size);

@@ -56,7 +56,8 @@ class Checker : public sc_core::sc_module {
         std::ostringstream os;
         os << "rendering pipeline " << n << " sample (i,j,k)=(" << i << "," << j << "," << k << ") cycle " << cycle_
            << ": expected ";
-        if (want < 0) os << "no sample";
+        if (want == -2) os << "no second sample (already seen)";
+        else if (want < 0) os << "no sample";
         else os << "0x" << std::hex << want << std::dec << " ray (" << (want_uw & 0xffff) << "," << (want_uw >> 16) << ")";
         os << ", got 0x" << std::hex << v << std::dec << " ray (" << u << "," << w << ")";
         message = os.str();
@@ -110,6 +111,10 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   // The frame ends when the chains of its last read have left the deskew and been composited
   // (the compositor takes them one cycle later); cycles count from the first clock edge, the
   // address generator's first request.
+  if (top.deskew.frame_end() < 0 && opt.max_cycles < 0) {
+    r.mismatch = true;
+    r.first_mismatch = "the frame did not end within " + std::to_string(bound) + " cycles";
+  }
   r.cycles = top.deskew.frame_end() + 2;
   if (top.compositor->last_cycle() >= r.cycles) r.cycles = top.compositor->last_cycle() + 1;  // cannot happen
   r.latency = r.cycles - r.read_cycles;

@@ -21,11 +21,12 @@ using nlohmann::json;
 
 // A scene for the architecture alone: a V^3 volume, parallel view along +z (i = x, j = y,
 // k = z, no mirror), the given kernel and N_p.
-Prepared arch_scene(int V, int Np, const std::string& kernel) {
+Prepared arch_scene(int V, int Np, const std::string& kernel, double tm_ns = 8.0) {
   const std::string side = std::to_string(V);
   Scene s = load_scene("builtin:sphere256", {"volume.name=cube", "volume.size=" + side, "view.yaw=0", "view.pitch=0",
                                              "view.image=[16,16]", "kernel.name=" + kernel,
-                                             "hardware.pipelines=" + std::to_string(Np)});
+                                             "hardware.pipelines=" + std::to_string(Np),
+                                             "hardware.memory_cycle_ns=" + std::to_string(tm_ns)});
   return prepare(s);
 }
 
@@ -206,16 +207,48 @@ json table2() {
 
 namespace {
 
-// Tag tracking: the cycle a tagged element enters a delay line and the cycle it leaves.
-struct Track {
-  int32_t id = -1;
-  long in = -1, out = -1;
-  template <class In, class Out>
-  void see(const In& i, const Out& o, long cycle) {
-    if (id < 0 && i.valid && i.id >= 0) id = i.id, in = cycle;
-    if (id >= 0 && out < 0 && o.valid && o.id == id && cycle > in - 1) out = cycle;
+// Tag tracking on the data path. Every element carries the id of the voxel read that started
+// it (id = stream cycle * N_p + pipeline), so the cycle it was read is known: a tap consumed by
+// stage s in cycle c came over s lateral hops and waited c - (arrival + s) cycles on its tap path
+// (the folding selector's choice); a chain's partial sum leaving stage 0 in cycle c0 enters stage
+// 1 in cycle c1 = c0 + 1 + the j- or k-delay.
+struct PathDelays {  // tap delay by (folds crossed f, across the row's wrap)
+  std::map<std::pair<int, bool>, long> d;
+  bool consistent = true;
+  void see(int f, bool wrap, long delay) {
+    auto [it, fresh] = d.emplace(std::make_pair(f, wrap), delay);
+    if (!fresh && it->second != delay) consistent = false;
   }
-  long delay() const { return out >= 0 ? out - in : -1; }
+  long at(int f, bool wrap) const {
+    auto it = d.find({f, wrap});
+    return it == d.end() ? -1 : it->second;
+  }
+  // One folding delay: a tap that crosses one more fold waits one cycle less.
+  long folding() const {
+    for (const auto& [key, v] : d)
+      if (!key.second && at(key.first + 1, false) >= 0) return v - at(key.first + 1, false);
+    return -1;
+  }
+  // The left-folding delay: what a tap across the row's wrap waits more than one with as many
+  // folds that does not wrap (derived from the direct path when no such tap exists, V = N_p).
+  long left_folding(long fold) const {
+    for (const auto& [key, v] : d)
+      if (key.second) {
+        if (at(key.first, false) >= 0) return v - at(key.first, false);
+        if (at(0, false) >= 0 && fold >= 0) return v - (at(0, false) - key.first * fold);
+      }
+    return -1;
+  }
+};
+
+struct ChainDelay {
+  int32_t id = -1;
+  long c0 = -1, c1 = -1;
+  void see(const Element& p0, const Element& p1, long c) {
+    if (id < 0 && p0.valid && p0.id >= 0) id = p0.id, c0 = c;
+    if (id >= 0 && c1 < 0 && p1.id == id && p1.valid) c1 = c;
+  }
+  long delay() const { return c1 >= 0 ? c1 - c0 - 1 : -1; }
 };
 
 json measure_delays(int V, int Np) {
@@ -223,28 +256,53 @@ json measure_delays(int V, int Np) {
   Top top("top", p);
   Recorder rec("recorder");
   rec.clk(top.clk);
-  // Pipeline 1 (any would do); the left-folding delay is measured where the stage takes it.
-  const int n = Np > 1 ? 1 : 0;
-  Track j, k, left_i, left_j, fold;
+  const Geometry& g = top.geo;
+  const int n = Np > 1 ? 1 : 0;  // any pipeline would do
+  const long P = g.preamble_cycles();
+  const long lat_i = top.pipe[size_t(n)].group(kI).latency();
+  PathDelays taps_i, taps_j;
+  ChainDelay j, k;
+  long fold_reg_in = -1, fold_reg_out = -1;
+  int32_t fold_id = -1;
   rec.on_cycle = [&](long c) {
+    for (int q = 0; q < g.Np; ++q)  // every pipeline: the wraps happen in the last ones
+      for (int grp = kI; grp <= kJ; ++grp) {
+        const ConvolutionGroup& G = top.pipe[size_t(q)].group(Axis(grp));
+        for (int s = 1; s < g.M; ++s) {
+          const Element& t = G.tap(s);
+          if (!t.valid || t.id < 0) continue;
+          // the tap entered its pipeline as that pipeline's own element at `arrival`
+          const long arrival = t.id / g.Np + P + 2 + (grp == kI ? 0 : lat_i);
+          (grp == kI ? taps_i : taps_j)
+              .see((q + s) / g.Np, G.tap_path(s) == TapPath::left_folded, c - arrival - s);
+        }
+      }
     const auto& pp = top.pipe[size_t(n)];
-    j.see(pp.group(kJ).stage_delay(0).last_in(), pp.group(kJ).stage_delay(0).last_out(), c);
-    k.see(pp.group(kK).stage_delay(0).last_in(), pp.group(kK).stage_delay(0).last_out(), c);
-    const auto& li = pp.group(kI).stage(1).left_folding_delay();
-    left_i.see(li.last_in(), li.last_out(), c);
-    const auto& lj = pp.group(kJ).stage(1).left_folding_delay();
-    left_j.see(lj.last_in(), lj.last_out(), c);
-    fold.see(pp.group(kI).stage(1).fold(0), pp.group(kI).stage(1).fold(1), c);
+    j.see(pp.group(kJ).partial(0), pp.group(kJ).partial(1), c);
+    k.see(pp.group(kK).partial(0), pp.group(kK).partial(1), c);
+    // the folding delay register's impulse response (the measure when no tap crosses a fold
+    // without also crossing the row's wrap, as for V = N_p)
+    const auto& st = pp.group(kI).stage(1);
+    if (fold_id < 0 && st.fold(0).valid) fold_id = st.fold(0).id, fold_reg_in = c;
+    if (fold_id >= 0 && fold_reg_out < 0 && st.fold(1).id == fold_id) fold_reg_out = c;
   };
-  const long run = top.geo.preamble_cycles() + 2 * top.geo.cycles_per_slice + 4 * top.geo.cycles_per_row + 200;
+  const long run = P + 2 * g.cycles_per_slice + 4 * g.cycles_per_row + 200;
   sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * double(run), sc_core::SC_NS));
+  const long fold_reg = fold_reg_out >= 0 ? fold_reg_out - fold_reg_in : -1;
+  const long folding = taps_i.folding() >= 0 ? taps_i.folding() : fold_reg;
+  json paths = json::object();
+  for (const auto& [key, v] : taps_i.d)
+    paths[std::string(key.second ? "wrap" : "no wrap") + ", folds " + std::to_string(key.first)] = v;
   return {{"V", V},
           {"Np", Np},
           {"j_delay", j.delay()},
           {"k_delay", k.delay()},
-          {"left_folding_delay", left_i.delay()},
-          {"left_folding_delay_j_group", left_j.delay()},
-          {"folding_delay", fold.delay()},
+          {"left_folding_delay", taps_i.left_folding(folding)},
+          {"left_folding_delay_j_group", taps_j.left_folding(folding)},
+          {"folding_delay", folding},
+          {"folding_delay_method", taps_i.folding() >= 0 ? "tap paths" : "the folding register's impulse response"},
+          {"tap_paths_consistent", taps_i.consistent && taps_j.consistent},
+          {"tap_delays_i_group", paths},
           {"formula", {{"j_delay", V / Np}, {"k_delay", long(V) * V / Np}, {"left_folding_delay", V / Np}, {"folding_delay", 1}}}};
 }
 
@@ -268,15 +326,13 @@ json table4(double tm_ns) {
   for (int np : {2, 4, 8, 16, 32, 64}) {
     const int V = std::max(16, 2 * np);
     measured.push_back(in_child([=] {
-      Prepared p = arch_scene(V, np, "lagrange2");
+      Prepared p = arch_scene(V, np, "lagrange2", tm_ns);
       Top top("top", p);
       Recorder rec("recorder");
       rec.clk(top.clk);
       long first = -1, last = -1;
       uint64_t reads = 0;
       rec.on_cycle = [&](long c) {
-        bool any = false;
-        for (auto& b : top.bank) any |= b.reads() > 0;
         uint64_t r = 0;
         for (auto& b : top.bank) r += b.reads();
         if (r > reads) {
@@ -284,7 +340,6 @@ json table4(double tm_ns) {
           last = c;
           reads = r;
         }
-        (void)any;
       };
       sc_core::sc_start(sc_core::sc_time(tm_ns * double(top.frame_cycles_bound()), sc_core::SC_NS));
       return json{{"V", V}, {"Np", np}, {"read_period_cycles", last - first + 1}, {"reads", reads},
@@ -335,7 +390,10 @@ std::string format_table(int n, const json& t) {
             "Note: at time 5, W0-D follows equation 12, (0 + 0 + 1) mod 4 puts v001 in bank 1: the row reads\n"
             "v301 v001 v101 v201; the copy of the paper prints v001 v101 v201 v301.\n";
   } else if (n == 3) {
-    os << "Table 3: delays measured by tag tracking on the delay lines (units of T_m), beside the paper's formulas\n";
+    os << "Table 3: delays measured by tag tracking on the data path (units of T_m), beside the paper's formulas\n"
+          "(j-, k-delay: a chain's partial sum from stage 0 to stage 1; folding, left folding: what a tap waits on its\n"
+          " path, by folds crossed and across the row's wrap; V = N_p has no fold without a wrap: the folding\n"
+          " register's impulse response)\n";
     os << "   V  N_p | j-delay (V/N_p) | k-delay (V^2/N_p) | left folding (V/N_p) | folding (1)\n";
     for (const auto& r : t) {
       char line[160];

@@ -69,9 +69,10 @@ void expect_bit_exact(const std::string& scene, const std::vector<std::string>& 
   EXPECT_GT(o.samples, 0u);
   EXPECT_EQ(o.errors, 0u);
   EXPECT_EQ(o.warnings, 0u);
-  // Frame cycle count = V^3/N_p + L, L = the preamble + the bank, the deskew and the compositor
-  // (1 cycle each) + the three groups' latencies.
-  EXPECT_EQ(o.cycles, o.reads + o.latency);
+  // Frame cycle count = V^3/N_p + L (the frame ends when the chains of its last read, tracked by
+  // their tag, have been composited), with L derived independently here: the preamble + the
+  // bank, the deskew and the compositor (1 cycle each) + the three groups' latencies.
+  EXPECT_EQ(o.reads, o.cycles - o.latency);
   EXPECT_EQ(o.latency, o.preamble + 3 + o.pipe_latency) << scene;
   std::cout << scene << ": " << o.samples << " samples bit-exact, " << o.cycles << " cycles = " << o.reads
             << " + L = " << o.latency << "\n";
@@ -104,6 +105,7 @@ TEST(Table3, DelaysMeasuredOnTheSignalsAreThePapersForTheSweep) {
     EXPECT_EQ(r["left_folding_delay"].get<long>(), V / Np) << "V " << V << " N_p " << Np;
     EXPECT_EQ(r["left_folding_delay_j_group"].get<long>(), V / Np) << "V " << V << " N_p " << Np;
     EXPECT_EQ(r["folding_delay"].get<long>(), 1) << "V " << V << " N_p " << Np;
+    EXPECT_TRUE(r["tap_paths_consistent"].get<bool>()) << "every tap on one path waits alike, V " << V << " N_p " << Np;
   }
 }
 
@@ -231,4 +233,18 @@ TEST(Mutation, EveryDelayLineOffByOneAndAWrongSkewFailTheCrossCheck) {
     EXPECT_TRUE(o.mismatch) << m << " went unnoticed";
     std::cout << m << ": " << o.message << "\n";
   }
+}
+
+TEST(ShearDDA, IncrementalStepsReachTheDirectValue) {
+  // The hardware's DDA adds N_p D per cycle along a row; slot() evaluates T0 + i D directly:
+  // in integers the two are the same for every slot.
+  const Prepared p = prepare(load_scene("builtin:sphere256", {"volume.size=64", "view.projection=perspective",
+                                                              "view.yaw=20", "view.pitch=10", "hardware.pipelines=4"}));
+  const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
+  const arch::ShearDDA dda(g, p.cfg, p.fz);
+  for (int k : {0, 31, 63})
+    for (int lane = 0; lane < g.Np; ++lane) {
+      int64_t T = dda.dda_value(arch::kI, lane, k);
+      for (int i = lane; i < g.V; i += g.Np, T += dda.dda_step(k)) ASSERT_EQ(T, dda.dda_value(arch::kI, i, k));
+    }
 }

@@ -102,6 +102,9 @@ const std::map<std::string, std::vector<std::string>> kFormats = {
     {"narrow W8 P6 G2", {"format.weight_frac_bits=8", "format.phase_bits=6", "format.guard_bits=2"}},
     {"wide W14 P12 G6", {"format.weight_frac_bits=14", "format.phase_bits=12", "format.guard_bits=6"}},
     {"truncating W10 P8 G4", {"format.rounding=truncate"}},
+    // wrap and saturate agree here: the stage registers keep 2 bits of headroom, so even
+    // lagrange3's overshoot (1.25 vmax) never reaches their range; the mode only matters for
+    // formats a scene narrows by hand, which the data path does not allow below voxel + G + 2.
     {"wrapping W10 P8 G4", {"format.saturation=wrap"}},
 };
 
