@@ -41,7 +41,10 @@ AddressGenerator::AddressGenerator(sc_core::sc_module_name name, const Geometry&
 }
 
 void AddressGenerator::tick() {
-  for (int p = 0; p < geo_.Np; ++p) req[size_t(geo_.bank_of_pipe(p))].write(address_of(geo_, t_, p));
+  for (int p = 0; p < geo_.Np; ++p) {
+    const BankRequest r = address_of(geo_, t_, p);
+    req[size_t(geo_.bank_of_pipe(p))].write(r.read ? r.index : -1);
+  }
   frame_start.write(t_ == -geo_.preamble_cycles());
   ++t_;
 }

@@ -18,7 +18,7 @@ BankRequest address_of(const Geometry& g, long t, int p);
 class AddressGenerator : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_out<BankRequest>> req{"req"};  // by physical bank
+  sc_core::sc_vector<sc_core::sc_out<int64_t>> req{"req"};  // by physical bank: index, -1 = no read
   sc_core::sc_out<bool> frame_start{"frame_start"};              // with the frame's first request
 
   AddressGenerator(sc_core::sc_module_name name, const Geometry& g);

@@ -8,6 +8,7 @@
 
 #include "golden/composite.h"
 #include "modules/arch.h"
+#include "modules/lane.h"
 #include "modules/sc_types.h"
 
 namespace ppconv::arch {
@@ -15,9 +16,7 @@ namespace ppconv::arch {
 class Compositor : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_in<bool>> lane_en{"lane_en"};
-  sc_core::sc_vector<sc_core::sc_in<int32_t>> lane_u{"lane_u"}, lane_w{"lane_w"};
-  sc_core::sc_vector<sc_core::sc_in<uint32_t>> lane_s{"lane_s"};
+  sc_core::sc_vector<sc_core::sc_in<uint64_t>> lane_slot{"lane_slot"}, lane_sample{"lane_sample"};
 
   Compositor(sc_core::sc_module_name name, const Geometry& g, const Formats& fmt, const TransferFunction& tf,
              int base_w, int base_h, bool enabled = true);

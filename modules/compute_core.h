@@ -3,8 +3,9 @@
 // boundary is plain signals (SPEC section 4, level rtl), so that the synthesizable Verilog core
 // can replace it in the same netlist:
 //   in:  clk, frame_start (the address generator's first request), voxel[n] (bank n's data)
-//   out: lane_en[n], lane_i[n], lane_j[n], lane_k[n] (the slot), lane_u[n], lane_w[n] (its
-//        base-plane ray), lane_s[n] (the sample), per rendering pipeline n
+//   out: per rendering pipeline n, lane_slot[n] = enable << 63 | k << 32 | j << 16 | i and
+//        lane_sample[n] = s << 32 | w << 16 | u (the slot, its base-plane ray and the sample;
+//        lane.h packs and unpacks them)
 // Inside, elements carry their positions (arch.h Element) over the lateral links.
 #pragma once
 #include <systemc>
@@ -22,10 +23,7 @@ class ComputeCore : public sc_core::sc_module {
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_in<bool> frame_start{"frame_start"};
   sc_core::sc_vector<sc_core::sc_in<uint32_t>> voxel{"voxel"};
-  sc_core::sc_vector<sc_core::sc_out<bool>> lane_en{"lane_en"};
-  sc_core::sc_vector<sc_core::sc_out<int32_t>> lane_i{"lane_i"}, lane_j{"lane_j"}, lane_k{"lane_k"};
-  sc_core::sc_vector<sc_core::sc_out<int32_t>> lane_u{"lane_u"}, lane_w{"lane_w"};
-  sc_core::sc_vector<sc_core::sc_out<uint32_t>> lane_s{"lane_s"};
+  sc_core::sc_vector<sc_core::sc_out<uint64_t>> lane_slot{"lane_slot"}, lane_sample{"lane_sample"};
 
   ComputeCore(sc_core::sc_module_name name, const Geometry& g, const ShearDDA& shear, const Formats& fmt,
               TableMode table = {});

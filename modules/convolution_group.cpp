@@ -9,7 +9,6 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
     : name_(name), axis_(axis), p_(pipe), geo_(g), shear_(shear), fmt_(fmt), table_(table) {
   const int M = g.M;
   own_fold_ = DelayLine(name + ".folding_delay", g.mutated("folding", g.A));
-  lat_.assign(size_t(M) + 1, Element{});  // L_1 .. L_M (L_M: position only)
   for (int s = 0; s < M; ++s)
     stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.mutated("left_folding", g.cycles_per_row));
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
@@ -19,7 +18,7 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
                                     : axis == kK ? g.mutated("k_delay", int(g.period(axis))) : 0);
   P_.assign(size_t(M), Element{});
   scratch_.assign(size_t(M), Element{});
-  tap_.assign(size_t(M), Element{});
+  tap_.assign(size_t(M), &own_d_);
   path_.assign(size_t(M), TapPath::direct);
   chain_out_.assign(size_t(M), Element{});
 }
@@ -95,12 +94,12 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
   const Geometry& g = geo_;
   const int M = g.M, sc = -g.off_stream(axis_);
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
-  last_pos_ = lat_[size_t(M)];  // L_M of the last cycle: the position one hop past stage M-1
-  for (int s = 1; s <= M; ++s) lat_[size_t(s)] = chain_in[s - 1];
+  last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
+  chain_in_prev_last_ = chain_in[M - 1];
+  const Element* lat = chain_in - 1;  // L_s = lat[s]: what the right neighbour published
   // Own element through A folding delays: W0-D.
-  const Element own_d = own_fold_.step(own);  // own(t - A)
-
-  std::vector<Element>& next = tap_;  // the operands of this cycle
+  own_d_ = own_fold_.step(own);  // own(t - A)
+  const Element& own_d = own_d_;
   std::vector<Element>& newP = scratch_;
   // stage 0
   {
@@ -109,17 +108,17 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
     chain0_ = c;
     c.v = weight(c, 0) * own_d.v;
     newP[0] = c;  // NOLINT
-    next[0] = own_d;
+    tap_[0] = &own_d_;
     path_[0] = TapPath::direct;
   }
   for (int s = 1; s < M; ++s) {
-    Element c = pdelay_.empty() ? P_[size_t(s - 1)] : pdelay_[size_t(s - 1)].step(P_[size_t(s - 1)]);
+    Element& c = newP[size_t(s)];
+    c = pdelay_.empty() ? P_[size_t(s - 1)] : pdelay_[size_t(s - 1)].step(P_[size_t(s - 1)]);
     TapPath path;
-    const Element t = stages_[size_t(s)].tap(lat_[size_t(s)], p_, c.m, g.Np, g.V, &path);
+    const Element& t = stages_[size_t(s)].tap(lat[s], p_, c.m, g.Np, g.V, &path);
     if (s == sc) take_tags(&c, t, axis_);
     c.v += weight(c, s) * t.v;
-    newP[s] = c;
-    next[size_t(s)] = t;
+    tap_[size_t(s)] = &t;
     path_[size_t(s)] = path;
   }
   // The last stage rounds the group's sum (format.h step 4).
@@ -129,12 +128,10 @@ const Element& ConvolutionGroup::step(const Element& own, const Element* chain_i
     last.v = fmt_.clamp_to_voxels ? std::clamp<int64_t>(r, 0, fmt_.vmax) : fit_signed(r, fmt_.bits, fmt_.saturate);
   }
   P_.swap(newP);
-  own_d_ = own_d;
-  out_ = P_[size_t(M - 1)];
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.
   chain_out_[0] = own;
-  for (int s = 1; s < M; ++s) chain_out_[size_t(s)] = lat_[size_t(s)];
-  return out_;
+  for (int s = 1; s < M; ++s) chain_out_[size_t(s)] = lat[s];
+  return P_[size_t(M - 1)];
 }
 
 }  // namespace ppconv::arch

@@ -45,13 +45,13 @@ class ConvolutionGroup {
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }       // W0-D
   const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (before rounding)
-  const Element& tap(int s) const { return tap_[size_t(s)]; }    // the operand of stage s (W{s-1}-a,b)
+  const Element& tap(int s) const { return *tap_[size_t(s)]; }   // the operand of stage s (W{s-1}-a,b)
   // The chain entering stage 0 this cycle (its resampling position: W0-A) and the sheared
   // position after the last stage (W{M-1}-b: the position chain runs one hop past the taps).
   const Element& chain0() const { return chain0_; }
   const Element& last_position() const { return last_pos_; }
   TapPath tap_path(int s) const { return path_[size_t(s)]; }
-  const Element& output() const { return out_; }
+  const Element& output() const { return P_[P_.size() - 1]; }
   const DelayLine& stage_delay(int s) const { return pdelay_[size_t(s)]; }  // after stage s
   const ConvolutionStage& stage(int s) const { return stages_[size_t(s)]; }
   int latency() const;  // own element in -> output register
@@ -71,13 +71,13 @@ class ConvolutionGroup {
   TableMode table_;
   DelayLine own_fold_;                     // A folding delays on the own element
   Element own_d_;                          // W0-D
-  std::vector<Element> lat_;               // L_1 .. L_{M-1} (registered)
   std::vector<ConvolutionStage> stages_;   // index s = 1 .. M-1 used
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
-  std::vector<Element> P_, tap_, scratch_;
+  std::vector<Element> P_, scratch_;
+  std::vector<const Element*> tap_;        // this cycle's operands (valid until the next step)
   std::vector<TapPath> path_;
   std::vector<Element> chain_out_;
-  Element out_, chain0_, last_pos_;
+  Element chain0_, last_pos_, chain_in_prev_last_;
 };
 
 }  // namespace ppconv::arch

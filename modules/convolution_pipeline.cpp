@@ -38,11 +38,32 @@ void ConvolutionPipeline::tick() {
   // The own voxel with its sheared position (the coordinates the address generator used).
   Element own;
   if (running_) {
-    own = address_of(geo_, t_, p_).coords;
-    own.v = voxel.read();
+    // the shear block's counters (slice, row, cycle in the row) step like the address generator's
+    own.live = true;
+    own.m = int16_t(g_ * geo_.Np + p_);
+    own.vi = int16_t(mod(long(own.m) - geo_.rot(row_, k_), geo_.V));
+    own.vr = int16_t(row_);
+    own.vk = int16_t(k_);
+    own.valid = t_ >= 0 && uint64_t(t_) < geo_.read_cycles();
+    if (own.valid) {
+      own.id = int32_t(t_ * geo_.Np + p_);
+      own.last = uint64_t(t_) + 1 == geo_.read_cycles();
+      own.v = voxel.read();
+    }
     ++t_;
+    if (++g_ == geo_.cycles_per_row) {
+      g_ = 0;
+      if (++row_ == geo_.V) row_ = 0, ++k_;
+    }
   }
-  if (frame_start.read() && !running_) running_ = true, t_ = -geo_.preamble_cycles();
+  if (frame_start.read() && !running_) {
+    running_ = true;
+    t_ = -geo_.preamble_cycles();
+    const Element e = address_of(geo_, t_, p_).coords;
+    k_ = e.vk;
+    row_ = e.vr;
+    g_ = e.m / geo_.Np;
+  }
   groups_[kI]->step(own, in.e[kI].data());
   groups_[kJ]->step(j_in, in.e[kJ].data());
   groups_[kK]->step(k_in, in.e[kK].data());

@@ -45,6 +45,7 @@ class ConvolutionPipeline : public sc_core::sc_module {
   // bank answers one cycle after the address generator asks); idle until frame_start.
   bool running_ = false;
   long t_ = 0;
+  int k_ = 0, row_ = 0, g_ = 0;
 };
 
 }  // namespace ppconv::arch

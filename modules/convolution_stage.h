@@ -21,32 +21,33 @@ class ConvolutionStage {
         left_fold_(size_t(A > 0 ? A : 1)) {}
   // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
   // whose own element has skew index m in pipeline p (the selector); `path` reports the choice.
-  Element tap(const Element& lateral, int p, int m, int Np, int V, TapPath* path) {
-    // histories: fold_[x] = L_s(t - x), left_fold_[x] = L_s(t - V/N_p - x)
-    for (size_t x = fold_.size() - 1; x > 0; --x) fold_[x] = fold_[x - 1];
-    fold_[0] = lateral;
-    const Element lf = left_.step(lateral);  // L_s(t - V/N_p)
-    for (size_t x = left_fold_.size() - 1; x > 0; --x) left_fold_[x] = left_fold_[x - 1];
-    left_fold_[0] = lf;
+  // The reference holds until the next clock.
+  const Element& tap(const Element& lateral, int p, int m, int Np, int V, TapPath* path) {
+    // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - V/N_p - x)
+    head_ = head_ == 0 ? fold_.size() - 1 : head_ - 1;
+    fold_[head_] = lateral;
+    lhead_ = lhead_ == 0 ? left_fold_.size() - 1 : lhead_ - 1;
+    left_fold_[lhead_] = left_.step(lateral);
     const int f = (p + s_) / Np;
     const int x = A_ - f;
     if (m + s_ >= V) {
       *path = TapPath::left_folded;
-      return left_fold_[size_t(x)];
+      return left_fold_[(lhead_ + size_t(x)) % left_fold_.size()];
     }
     *path = f == 0 ? TapPath::direct : TapPath::folded;
-    return fold_[size_t(x)];
+    return fold(x);
   }
   const DelayLine& left_folding_delay() const { return left_; }
   // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
-  const Element& fold(int x) const { return fold_[size_t(x)]; }
+  const Element& fold(int x) const { return fold_[(head_ + size_t(x)) % fold_.size()]; }
   int index() const { return s_; }
 
  private:
   int s_, A_;
-  std::vector<Element> fold_;       // the folding delays, 1 cycle each
+  std::vector<Element> fold_;       // the folding delays, 1 cycle each (a ring from head_)
   DelayLine left_;                  // the left-folding delay, V/N_p
-  std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays
+  std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays (a ring from lhead_)
+  size_t head_ = 0, lhead_ = 0;
 };
 
 }  // namespace ppconv::arch

@@ -3,14 +3,10 @@
 namespace ppconv::arch {
 
 Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name), geo_(g) {
+  lanes_.resize(size_t(g.Np));
   in.init(g.Np);
-  en.init(g.Np);
-  i.init(g.Np);
-  j.init(g.Np);
-  k.init(g.Np);
-  u.init(g.Np);
-  w.init(g.Np);
-  s.init(g.Np);
+  slot.init(g.Np);
+  sample.init(g.Np);
   SC_HAS_PROCESS(Deskew);
   SC_METHOD(tick);
   sensitive << clk.pos();
@@ -18,7 +14,8 @@ Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name
 }
 
 void Deskew::tick() {
-  std::vector<Element> lanes(size_t(geo_.Np));
+  std::vector<Element>& lanes = lanes_;
+  std::fill(lanes.begin(), lanes.end(), Element{});
   for (int n = 0; n < geo_.Np; ++n) {
     const Element& e = in[size_t(n)].read();
     if (e.last && frame_end_ < 0) frame_end_ = cycle_;
@@ -28,13 +25,10 @@ void Deskew::tick() {
   for (int n = 0; n < geo_.Np; ++n) {
     const Element& e = lanes[size_t(n)];
     const bool on = sample_enabled(geo_, e);
-    en[size_t(n)].write(on);
-    i[size_t(n)].write(on ? slot_i(geo_, e) : 0);
-    j[size_t(n)].write(on ? slot_j(geo_, e) : 0);
-    k[size_t(n)].write(on ? slot_k(e) : 0);
-    u[size_t(n)].write(on ? e.u : 0);
-    w[size_t(n)].write(on ? e.w : 0);
-    s[size_t(n)].write(on ? uint32_t(e.v) : 0u);
+    Lane l;
+    if (on) l = {true, slot_i(geo_, e), slot_j(geo_, e), slot_k(e), e.u, e.w, uint32_t(e.v)};
+    slot[size_t(n)].write(l.slot_word());
+    sample[size_t(n)].write(l.sample_word());
   }
   ++cycle_;
 }

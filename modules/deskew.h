@@ -5,7 +5,10 @@
 #pragma once
 #include <systemc>
 
+#include <vector>
+
 #include "modules/arch.h"
+#include "modules/lane.h"
 #include "modules/sc_types.h"
 
 namespace ppconv::arch {
@@ -14,10 +17,8 @@ class Deskew : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
   sc_core::sc_vector<sc_core::sc_in<Element>> in{"in"};  // by convolution pipeline (bank)
-  // by rendering pipeline: enable, slot (i, j, k), ray (u, w), sample: plain signals
-  sc_core::sc_vector<sc_core::sc_out<bool>> en{"en"};
-  sc_core::sc_vector<sc_core::sc_out<int32_t>> i{"i"}, j{"j"}, k{"k"}, u{"u"}, w{"w"};
-  sc_core::sc_vector<sc_core::sc_out<uint32_t>> s{"s"};
+  // by rendering pipeline: the packed slot and sample (lane.h), plain signals
+  sc_core::sc_vector<sc_core::sc_out<uint64_t>> slot{"slot"}, sample{"sample"};
 
   Deskew(sc_core::sc_module_name name, const Geometry& g);
   // The cycle the chains of the frame's last read arrived: the frame has drained through the
@@ -28,6 +29,7 @@ class Deskew : public sc_core::sc_module {
   void tick();
   const Geometry& geo_;
   long cycle_ = 0, frame_end_ = -1;
+  std::vector<Element> lanes_;
 };
 
 // An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).

@@ -24,9 +24,9 @@ void MemoryBank::load(std::vector<MemoryBank*>& banks, const Geometry& g, const 
 }
 
 void MemoryBank::tick() {
-  const BankRequest& r = req.read();
-  if (r.read) {
-    data.write(mem_[size_t(r.index)]);
+  const int64_t index = req.read();
+  if (index >= 0) {
+    data.write(mem_[size_t(index)]);
     ++reads_;
   } else {
     data.write(0);

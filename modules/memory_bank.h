@@ -14,7 +14,7 @@ namespace ppconv::arch {
 class MemoryBank : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<BankRequest> req{"req"};
+  sc_core::sc_in<int64_t> req{"req"};  // the index to read, -1: none
   sc_core::sc_out<uint32_t> data{"data"};
 
   MemoryBank(sc_core::sc_module_name name, int bank, const Geometry& g);

@@ -23,15 +23,10 @@ Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const
       deskew(core->deskew) {
   const int Np = geo.Np;
   bank.init(Np, [&](const char* n, size_t i) { return new MemoryBank(n, int(i), geo); });
-  req.init(Np);
+  req.init(Np, [](const char* n, size_t) { return new sc_core::sc_signal<int64_t>(n, -1); });  // -1: no read
   voxel.init(Np);
-  lane_en.init(Np);
-  lane_i.init(Np);
-  lane_j.init(Np);
-  lane_k.init(Np);
-  lane_u.init(Np);
-  lane_w.init(Np);
-  lane_s.init(Np);
+  lane_slot.init(Np);
+  lane_sample.init(Np);
   address_generator->clk(clk);
   address_generator->frame_start(frame_start);
   core->clk(clk);
@@ -44,17 +39,10 @@ Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const
     bank[i].req(req[i]);
     bank[i].data(voxel[i]);
     core->voxel[i](voxel[i]);
-    core->lane_en[i](lane_en[i]);
-    core->lane_i[i](lane_i[i]);
-    core->lane_j[i](lane_j[i]);
-    core->lane_k[i](lane_k[i]);
-    core->lane_u[i](lane_u[i]);
-    core->lane_w[i](lane_w[i]);
-    core->lane_s[i](lane_s[i]);
-    compositor->lane_en[i](lane_en[i]);
-    compositor->lane_u[i](lane_u[i]);
-    compositor->lane_w[i](lane_w[i]);
-    compositor->lane_s[i](lane_s[i]);
+    core->lane_slot[i](lane_slot[i]);
+    core->lane_sample[i](lane_sample[i]);
+    compositor->lane_slot[i](lane_slot[i]);
+    compositor->lane_sample[i](lane_sample[i]);
   }
   std::vector<MemoryBank*> banks;
   for (auto& b : bank) banks.push_back(&b);

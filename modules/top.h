@@ -33,13 +33,10 @@ class Top : public sc_core::sc_module {
   Deskew& deskew;                                 // core->deskew
 
   // Signals outside the core, and the core's plain boundary.
-  sc_core::sc_vector<sc_core::sc_signal<BankRequest>> req{"req_s"};
+  sc_core::sc_vector<sc_core::sc_signal<int64_t>> req{"req_s"};
   sc_core::sc_signal<bool> frame_start{"frame_start_s"};
   sc_core::sc_vector<sc_core::sc_signal<uint32_t>> voxel{"voxel_s"};
-  sc_core::sc_vector<sc_core::sc_signal<bool>> lane_en{"lane_en_s"};
-  sc_core::sc_vector<sc_core::sc_signal<int32_t>> lane_i{"lane_i_s"}, lane_j{"lane_j_s"}, lane_k{"lane_k_s"};
-  sc_core::sc_vector<sc_core::sc_signal<int32_t>> lane_u{"lane_u_s"}, lane_w{"lane_w_s"};
-  sc_core::sc_vector<sc_core::sc_signal<uint32_t>> lane_s{"lane_s_s"};
+  sc_core::sc_vector<sc_core::sc_signal<uint64_t>> lane_slot{"lane_slot_s"}, lane_sample{"lane_sample_s"};
 
   // Cycles from the first request to the frame's end (upper bound used to run the simulation):
   // preamble + V^3/N_p + latency.

@@ -42,11 +42,10 @@ class Checker : public sc_core::sc_module {
  private:
   void tick() {
     for (int n = 0; n < geo_.Np && !mismatch; ++n) {
-      const size_t l = size_t(n);
-      if (!top_.lane_en[l].read()) continue;
-      const int i = top_.lane_i[l].read(), j = top_.lane_j[l].read(), k = top_.lane_k[l].read();
-      const int u = top_.lane_u[l].read(), w = top_.lane_w[l].read();
-      const int64_t v = top_.lane_s[l].read();
+      const Lane lane = Lane::unpack(top_.lane_slot[size_t(n)].read(), top_.lane_sample[size_t(n)].read());
+      if (!lane.en) continue;
+      const int i = lane.i, j = lane.j, k = lane.k, u = lane.u, w = lane.w;
+      const int64_t v = lane.s;
       ++checked;
       const bool inside = i >= 0 && j >= 0 && k >= 0 && i < geo_.N[kI] && j < geo_.N[kJ] && k < geo_.N[kK];
       const size_t at = inside ? exp_->at(i, j, k) : 0;

@@ -87,13 +87,13 @@ void WaveProbe::tick() {
   w_->set(ag_row_, in_slice / g.cycles_per_row);
   w_->set(ag_g_, in_slice % g.cycles_per_row);
   for (int n = 0; n < g.Np; ++n) {
-    const BankRequest& r = top_.req[size_t(n)].read();
-    w_->set(bank_index_[size_t(n)], r.read ? r.index : -1);
+    w_->set(bank_index_[size_t(n)], top_.req[size_t(n)].read());
     w_->set(bank_data_[size_t(n)], top_.voxel[size_t(n)].read());
     const Element& out = top_.core->sample[size_t(n)].read();
     w_->set(sample_[size_t(n)], out.v);
     w_->set(sample_en_[size_t(n)], sample_enabled(g, out));
-    w_->set(lane_[size_t(n)], top_.lane_en[size_t(n)].read() ? int64_t(top_.lane_s[size_t(n)].read()) : -1);
+    const Lane lane = Lane::unpack(top_.lane_slot[size_t(n)].read(), top_.lane_sample[size_t(n)].read());
+    w_->set(lane_[size_t(n)], lane.en ? int64_t(lane.s) : -1);
     for (int a = 0; a < 3; ++a) {
       const ConvolutionGroup& grp = top_.pipe[size_t(n)].group(Axis(a));
       const GroupHandles& h = groups_[size_t(n)][size_t(a)];
