@@ -30,23 +30,17 @@ Element ConvolutionGroup::start_chain(const Element& own) const {
   Element c = own;
   c.v = 0;
   switch (axis_) {
-    case kI: {
-      const int vslot = mod(long(own.vi) - g.off_v, g.V);
-      const SlotInfo s = shear_.slot(kI, g.real_slot(vslot), own.vk);
-      c.vi = int16_t(vslot);
-      c.u = int16_t(s.ray);
-      c.ei = s.enabled && own.live;
-      c.ph = uint16_t(s.phase);
-      break;
-    }
+    case kI:
     case kJ: {
-      int vslot = own.vr - g.off_v, kk = own.vk;
-      if (vslot >= g.V) vslot -= g.V, ++kk;  // the chain serves the first rows of the next slice
-      const SlotInfo s = shear_.slot(kJ, g.real_slot(vslot), kk);
-      c.vr = int16_t(vslot);
+      // i: the slot wraps within the row (the left folding); j: a chain started in the last
+      // rows of a slice serves the first rows of the next one
+      int vslot = (axis_ == kI ? own.vi : own.vr) - g.off_v, kk = own.vk;
+      if (vslot >= g.V) vslot -= g.V, kk += axis_ == kJ;
+      const SlotInfo s = shear_.slot(axis_, g.real_slot(vslot), kk);
+      (axis_ == kI ? c.vi : c.vr) = int16_t(vslot);
+      (axis_ == kI ? c.u : c.w) = int16_t(s.ray);
+      (axis_ == kI ? c.ei : c.ej) = s.enabled && own.live;
       c.vk = int16_t(kk);
-      c.w = int16_t(s.ray);
-      c.ej = s.enabled && own.live;
       c.ph = uint16_t(s.phase);
       break;
     }

@@ -147,15 +147,21 @@ json in_child(const std::function<json()>& f) {
   return j;
 }
 
-json table1() {
-  return in_child([] {
+// Runs the Table 1/2 simulation and calls row(time, now, before) for times 1 .. last: `now` is
+// the cycle of that time, `before` the cycle before it (the registers written in the last cycle).
+json table_rows(int last, const std::function<void(json&, const Geometry&, int, const Snapshot&, const Snapshot&)>& row) {
+  return in_child([&] {
     Geometry g;
     const auto snaps = record_table_run(40, &g);
     const size_t t1 = time_one(snaps);
     json rows = json::array();
-    for (int time = 1; time <= 5; ++time) {
-      const Snapshot& now = snaps[t1 + size_t(time) - 1];
-      const Snapshot& before = snaps[t1 + size_t(time) - 2];  // registers written in the last cycle
+    for (int time = 1; time <= last; ++time) row(rows, g, time, snaps[t1 + size_t(time) - 1], snaps[t1 + size_t(time) - 2]);
+    return rows;
+  });
+}
+
+json table1() {
+  return table_rows(5, [](json& rows, const Geometry&, int time, const Snapshot& now, const Snapshot& before) {
       for (int pipe = 0; pipe < 4; ++pipe) {
         const Element& d = now.D[size_t(pipe)];
         rows.push_back({{"time", time}, {"location", "W0-D"}, {"pipe", pipe},
@@ -172,36 +178,25 @@ json table1() {
           }
           rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-c"}, {"pipe", pipe}, {"value", v}});
         }
-    }
-    return rows;
   });
 }
 
 json table2() {
-  return in_child([] {
-    Geometry g;
-    const auto snaps = record_table_run(40, &g);
-    const size_t t1 = time_one(snaps);
-    json rows = json::array();
+  return table_rows(4, [](json& rows, const Geometry& g, int time, const Snapshot& now, const Snapshot& before) {
     auto pos = [&](const Element& chain, const Element& at) -> json {
       if (!chain.valid || !at.valid) return json{"-", "-"};
       return json{std::to_string(slot_i(g, chain)) + std::to_string(g.real(chain.vr)) + std::to_string(chain.vk),
                   coords(g, at, "\u2020")};
     };
     // The rows the paper prints: W0-A,B and W0-a,b from time 1, W1-a,b from 2, W2-a,b at 4.
-    for (int time = 1; time <= 4; ++time) {
-      const Snapshot& now = snaps[t1 + size_t(time) - 1];
-      const Snapshot& before = snaps[t1 + size_t(time) - 2];
+    for (int pipe = 0; pipe < 4; ++pipe)
+      rows.push_back({{"time", time}, {"location", "W0-A,B"}, {"pipe", pipe},
+                      {"value", pos(now.A0[size_t(pipe)], now.D[size_t(pipe)])}});
+    const int last = time == 1 ? 0 : time < 4 ? 1 : 2;
+    for (int s = 0; s <= last; ++s)
       for (int pipe = 0; pipe < 4; ++pipe)
-        rows.push_back({{"time", time}, {"location", "W0-A,B"}, {"pipe", pipe},
-                        {"value", pos(now.A0[size_t(pipe)], now.D[size_t(pipe)])}});
-      const int last = time == 1 ? 0 : time < 4 ? 1 : 2;
-      for (int s = 0; s <= last; ++s)
-        for (int pipe = 0; pipe < 4; ++pipe)
-          rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-a,b"}, {"pipe", pipe},
-                          {"value", pos(before.P[size_t(pipe)][size_t(s)], now.tap[size_t(pipe)][size_t(s) + 1])}});
-    }
-    return rows;
+        rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-a,b"}, {"pipe", pipe},
+                        {"value", pos(before.P[size_t(pipe)][size_t(s)], now.tap[size_t(pipe)][size_t(s) + 1])}});
   });
 }
 
