@@ -73,6 +73,7 @@ add_library(ppconv_arch STATIC
 target_include_directories(ppconv_arch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_arch PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_arch PUBLIC ppconv_golden ppconv_waves PkgConfig::SYSTEMC)
+include(${CMAKE_CURRENT_SOURCE_DIR}/modules/tlm.cmake)
 
 # ------------------------------------------------- VolPack (comparison only)
 add_library(ppconv_volpack STATIC testbench/volpack/volpack_ref.cpp)
@@ -90,6 +91,10 @@ target_link_libraries(ppconv PRIVATE ppconv_golden ppconv_arch ppconv_volpack CL
 add_executable(ppconv_bench testbench/bench/bench_golden.cpp)
 target_compile_options(ppconv_bench PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_bench PRIVATE ppconv_golden ppconv_volpack CLI11::CLI11)
+
+add_executable(ppconv_bench_arch testbench/bench/bench_arch.cpp)
+target_compile_options(ppconv_bench_arch PRIVATE ${PPCONV_WARNINGS})
+target_link_libraries(ppconv_bench_arch PRIVATE ppconv_arch CLI11::CLI11)
 
 # -------------------------------------------------------------------- tests
 enable_testing()

@@ -1,9 +1,10 @@
 // ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12) as a loosely-timed
-// TLM-2.0 target (the tlm level, SPEC section 4). The bank holds V^3/N_p 16-bit words laid out
-// exactly as the cycle level's MemoryBank (Geometry::bank_of / index_of of the voxel's storage
-// coordinates); its byte address space is word index * 2, host byte order.
+// TLM-2.0 target (the tlm level, SPEC section 4). The bank holds V^3/N_p words laid out exactly
+// as the cycle level's MemoryBank (Geometry::bank_of / index_of of the voxel's storage
+// coordinates). A word is as wide as a voxel: 1 byte for 8-bit volumes, 2 (host byte order) for
+// 16-bit ones; the byte address space is word index * word_bytes().
 //
-// b_transport serves READ and WRITE bursts of `data_length / 2` words, one word per T_m, and
+// b_transport serves READ and WRITE bursts of data_length / word_bytes() words, one per T_m, and
 // annotates that occupancy on the delay. A burst is contiguous (generic-payload semantics) unless
 // it carries a GatherExtension: then beat b reads word index[b] (the address generator's row of
 // equation 11 is contiguous in the bank only when the sheared i axis is storage x). The bank is
@@ -39,18 +40,17 @@ class TlmBank : public sc_core::sc_module {
 
   tlm_utils::simple_target_socket<TlmBank> socket;
 
-  TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle);
-
-  // The host's image of every bank (what MemoryBank::load stores): voxel (x, y, z) of the V^3
-  // cube in bank bank_of(x, y, z) at index index_of(x, y, z), padding 0. Loaded through
-  // transport_dbg by the top.
-  static std::vector<std::vector<uint16_t>> skewed_images(const Geometry& g, const Volume& vol);
+  // word_bytes: 1 (voxels of up to 8 bits) or 2.
+  TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
+          int word_bytes = 2);
+  static int word_bytes_for(int voxel_bits) { return voxel_bits <= 8 ? 1 : 2; }
 
   int bank() const { return n_; }
   uint64_t words_read() const { return words_read_; }
   uint64_t transactions() const { return transactions_; }
   uint64_t gathers() const { return gathers_; }
-  size_t size() const { return mem_.size(); }
+  size_t size() const { return words_; }  // words
+  int word_bytes() const { return wb_; }
 
  private:
   void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay);
@@ -58,7 +58,11 @@ class TlmBank : public sc_core::sc_module {
 
   int n_;
   sc_core::sc_time tm_;
-  std::vector<uint16_t> mem_;
+  sc_core::sc_time burst_time_ = sc_core::SC_ZERO_TIME;  // tm_ * burst_beats_
+  size_t burst_beats_ = 0;
+  int wb_;
+  size_t words_;
+  std::vector<unsigned char> mem_;  // V^3/N_p words, 0 until the host's load
   uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
 };
 

@@ -2,34 +2,64 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace ppconv::arch {
 
-void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index) {
-  const int V = g.V, Np = g.Np;
-  const long coef[3] = {0, long(V / Np), long(V) * V / Np};  // weights of storage x, y, z in equation 11
-  const int p = g.bank_of_pipe(n);  // the mapping is its own inverse
-  const int rj = g.real(r);
-  const int zk = g.mirror_k ? mod(long(g.N[kK]) - 1 - k, V) : k;
-  const long base = coef[g.axis_obj[kJ]] * rj + coef[g.axis_obj[kK]] * zk;
-  const long ci = coef[g.axis_obj[kI]];
-  const int c = rj + zk;  // in [0, 2V)
-  const int rot = g.rot(r, k);
-  const int beats = g.cycles_per_row;
-  for (int b = 0; b < beats; ++b) {
-    int vi = b * Np + p - rot;
-    if (vi < 0) vi += V;
-    const int ri = g.d > 0 ? vi : V - 1 - vi;
-    int s = ri + c;  // (x + y + z), in [0, 3V)
-    while (s >= V) s -= V;
-    index[b] = s / Np + base + ci * ri;
+RowAddress::RowAddress(const Geometry& g)
+    : g_(g), coef_{0, long(g.cycles_per_row), long(g.V) * g.V / g.Np}, pipe_of_(size_t(g.Np)) {
+  for (int n = 0; n < g.Np; ++n) pipe_of_[size_t(n)] = g.bank_of_pipe(n);  // the mapping is its own inverse
+  ci_ = coef_[g.axis_obj[kI]];
+}
+
+void RowAddress::row(int r, int k) {
+  const int rj = g_.real(r);
+  const int zk = g_.mirror_k ? mod(long(g_.N[kK]) - 1 - k, g_.V) : k;
+  base_ = coef_[g_.axis_obj[kJ]] * rj + coef_[g_.axis_obj[kK]] * zk;
+  c_ = rj + zk;  // in [0, 2V)
+  rot_ = g_.rot(r, k);
+}
+
+void RowAddress::indices(int n, int64_t* index) const {
+  const int V = g_.V, Np = g_.Np, Q = g_.cycles_per_row;
+  // Beat b: virtual vi = (b N_p + p - rot) mod V, real ri (= vi, or V - 1 - vi), skew index
+  // s = (ri + rj + zk) mod V of bank n, word s / N_p. Along the row vi steps by N_p, so s steps
+  // by +-N_p and s / N_p by +-1, both modulo the row: no division per beat.
+  int vi = pipe_of_[size_t(n)] - rot_;
+  if (vi < 0) vi += V;
+  int ri = g_.d > 0 ? vi : V - 1 - vi;
+  int s = ri + c_;  // < 3V
+  while (s >= V) s -= V;
+  int q = s / Np;
+  const long base = base_, ci = ci_;
+  if (g_.d > 0) {
+    for (int b = 0; b < Q; ++b) {
+      index[b] = q + base + ci * ri;
+      ri += Np;
+      if (ri >= V) ri -= V;
+      if (++q == Q) q = 0;
+    }
+  } else {
+    for (int b = 0; b < Q; ++b) {
+      index[b] = q + base + ci * ri;
+      ri -= Np;
+      if (ri < 0) ri += V;
+      if (--q < 0) q = Q - 1;
+    }
   }
 }
 
+void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index) {
+  RowAddress a(g);
+  a.row(r, k);
+  a.indices(n, index);
+}
+
 TlmAddressGenerator::TlmAddressGenerator(sc_core::sc_module_name name, const Geometry& g,
-                                         const sc_core::sc_time& memory_cycle, const sc_core::sc_time& quantum)
-    : sc_module(name), geo_(g), tm_(memory_cycle), quantum_(quantum) {
+                                         const sc_core::sc_time& memory_cycle, const sc_core::sc_time& quantum,
+                                         int word_bytes)
+    : sc_module(name), geo_(g), tm_(memory_cycle), quantum_(quantum), wb_(word_bytes == 1 ? 1 : 2) {
   for (int n = 0; n < g.Np; ++n) bank.push_back(std::make_unique<Socket>(("bank_" + std::to_string(n)).c_str()));
   SC_HAS_PROCESS(TlmAddressGenerator);
   SC_THREAD(run);
@@ -55,23 +85,34 @@ void TlmAddressGenerator::run() {
   tlm_utils::tlm_quantumkeeper qk;
   qk.reset();
 
-  std::vector<std::vector<int64_t>> index(size_t(Np), std::vector<int64_t>(size_t(beats)));
-  std::vector<std::vector<uint16_t>> data(size_t(Np), std::vector<uint16_t>(size_t(beats)));
-  std::vector<GatherExtension> gather(size_t(Np));
-  std::vector<tlm::tlm_generic_payload> rd(size_t(Np));
-  std::vector<int> pipe_of(size_t(Np));
+  const size_t np = static_cast<size_t>(Np), nb = static_cast<size_t>(beats);
+  std::vector<std::vector<int64_t>> index(np, std::vector<int64_t>(nb));
+  const unsigned wb = unsigned(wb_);
+  std::vector<std::vector<unsigned char>> data(np, std::vector<unsigned char>(nb * wb));
+  std::vector<GatherExtension> gather(np);
+  std::vector<tlm::tlm_generic_payload> rd(np);
+  std::vector<int> pipe_of(np);
+  // The gather extensions belong to this thread, not to the payloads: detach them before the
+  // payloads go, however the loop ends (a payload frees the extensions it still holds).
+  struct Detach {
+    std::vector<tlm::tlm_generic_payload>& rd;
+    std::vector<GatherExtension>& gather;
+    ~Detach() {
+      for (size_t n = 0; n < rd.size(); ++n) rd[n].clear_extension(&gather[n]);
+    }
+  } detach{rd, gather};
   for (int n = 0; n < Np; ++n) {
     auto& t = rd[size_t(n)];
     t.set_command(tlm::TLM_READ_COMMAND);
-    t.set_data_ptr(reinterpret_cast<unsigned char*>(data[size_t(n)].data()));
-    t.set_data_length(unsigned(2 * beats));
-    t.set_streaming_width(unsigned(2 * beats));
+    t.set_data_ptr(data[size_t(n)].data());
+    t.set_data_length(unsigned(beats) * wb);
+    t.set_streaming_width(unsigned(beats) * wb);
     t.set_byte_enable_ptr(nullptr);
     gather[size_t(n)].index = index[size_t(n)].data();
     gather[size_t(n)].beats = size_t(beats);
     pipe_of[size_t(n)] = g.bank_of_pipe(n);
   }
-  std::vector<uint16_t> row(size_t(V));
+  std::vector<uint16_t> row(static_cast<size_t>(V));
   tlm::tlm_generic_payload wr;
   wr.set_command(tlm::TLM_WRITE_COMMAND);
   wr.set_data_ptr(reinterpret_cast<unsigned char*>(row.data()));
@@ -85,24 +126,25 @@ void TlmAddressGenerator::run() {
   sc_core::sc_time end = sc_core::SC_ZERO_TIME;  // absolute: the frame's last composited sample
   const sc_core::sc_time access = tm_ * double(TlmBank::kAccessLatency);
 
+  RowAddress address(g);
   for (int k = 0; k < V; ++k)
     for (int r = 0; r < V; ++r) {
+      address.row(r, k);
       const sc_core::sc_time issue = qk.get_local_time();
       sc_core::sc_time done = issue;
       for (int n = 0; n < Np; ++n) {
         auto& t = rd[size_t(n)];
         int64_t* ix = index[size_t(n)].data();
-        tlm_row_indices(g, r, k, n, ix);
+        address.indices(n, ix);
         bool contiguous = true;
         for (int b = 1; b < beats && contiguous; ++b) contiguous = ix[b] == ix[0] + b;
         if (contiguous) {
           t.clear_extension(&gather[size_t(n)]);
-          t.set_address(uint64_t(ix[0]) * 2);
         } else {
           t.set_extension(&gather[size_t(n)]);
-          t.set_address(uint64_t(ix[0]) * 2);
           ++gather_transactions_;
         }
+        t.set_address(uint64_t(ix[0]) * wb);
         t.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
         sc_core::sc_time d = issue;  // the banks run in parallel
         (*bank[size_t(n)])->b_transport(t, d);
@@ -113,9 +155,13 @@ void TlmAddressGenerator::run() {
       read_cycles_ += std::lround((done - issue) / tm_);
       // The pipelines' view of the row: word m = g N_p + p from the bank of virtual pipeline p.
       for (int n = 0; n < Np; ++n) {
-        const uint16_t* src = data[size_t(n)].data();
+        const unsigned char* src = data[size_t(n)].data();
         uint16_t* dst = row.data() + pipe_of[size_t(n)];
-        for (int b = 0; b < beats; ++b) dst[size_t(b) * Np] = src[b];
+        if (wb == 1) {
+          for (int b = 0; b < beats; ++b) dst[size_t(b) * Np] = src[b];
+        } else {
+          for (int b = 0; b < beats; ++b) std::memcpy(&dst[size_t(b) * Np], src + 2 * b, 2);
+        }
       }
       wr.set_address((uint64_t(k) * V + r) * uint64_t(V) * 2);
       wr.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
@@ -130,7 +176,6 @@ void TlmAddressGenerator::run() {
         ++syncs_;
       }
     }
-  for (auto& t : rd) t.clear_extension(&gather[size_t(&t - rd.data())]);
   // The drain: wait until the last sample has been composited.
   qk.set(end - sc_core::sc_time_stamp());
   qk.sync();

@@ -3,7 +3,7 @@
 //
 // Transaction granularity is one row: for each row (r, k) of the stream (slices k = 0 .. V-1,
 // rows r = 0 .. V-1, the cycle level's order and virtual coordinates, arch.h) it sends every bank
-// one generic-payload READ of the row's V/N_p words, the burst the cycle level's address
+// one generic-payload READ of the row's V/N_p words (of the banks' width), the burst the cycle level's address
 // generator spreads over V/N_p cycles: beat g of bank n reads the word of skew index
 // m = g N_p + p (p = the bank's virtual pipeline), i.e. voxel i = (m - rot(r, k)) mod V, at the
 // bank index of equation 11 (Geometry::index_of of its storage coordinates). When those indices
@@ -36,7 +36,23 @@ namespace ppconv::arch {
 
 // The bank indices of row (r, k) for physical bank n, beat g = 0 .. V/N_p - 1: equation 11 of the
 // storage coordinates of virtual voxel ((g N_p + p - rot(r, k)) mod V, r, k), computed
-// incrementally (the same value as Geometry::index_of(Geometry::storage(...))).
+// incrementally (the same value as Geometry::index_of(Geometry::storage(...))). row() once per
+// row, then indices() for each bank.
+class RowAddress {
+ public:
+  explicit RowAddress(const Geometry& g);
+  void row(int r, int k);
+  void indices(int n, int64_t* index) const;
+
+ private:
+  const Geometry& g_;
+  long coef_[3];  // weights of storage x, y, z in equation 11
+  std::vector<int> pipe_of_;
+  long base_ = 0, ci_ = 0;
+  int c_ = 0, rot_ = 0;
+};
+
+// The same, for one row and bank (tests).
 void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index);
 
 class TlmAddressGenerator : public sc_core::sc_module {
@@ -45,8 +61,9 @@ class TlmAddressGenerator : public sc_core::sc_module {
   std::vector<std::unique_ptr<Socket>> bank;  // by physical bank
   Socket rows{"rows"};                        // the row stream, to the convolution block
 
+  // word_bytes: the banks' word width (TlmBank::word_bytes_for the volume's voxel bits).
   TlmAddressGenerator(sc_core::sc_module_name name, const Geometry& g, const sc_core::sc_time& memory_cycle,
-                      const sc_core::sc_time& quantum);
+                      const sc_core::sc_time& quantum, int word_bytes = 2);
 
   sc_core::sc_time frame_end() const { return frame_end_; }
   bool done() const { return done_; }
@@ -62,6 +79,7 @@ class TlmAddressGenerator : public sc_core::sc_module {
   void run();
   const Geometry& geo_;
   sc_core::sc_time tm_, quantum_;
+  int wb_;
   sc_core::sc_time frame_end_ = sc_core::SC_ZERO_TIME;
   bool done_ = false;
   long read_cycles_ = 0, preamble_ = 0;

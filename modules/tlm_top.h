@@ -7,10 +7,12 @@
 // a slice is complete runs the i- and j-passes of that slice and the k-pass of the slice whose M
 // slices are now in, then composites its samples: the arithmetic of golden-fixed (format.h) with
 // its own helpers (slice_dda, slot_ray, fixed_weights, round_shift, fit_signed, FixedCompositor),
-// so that the base plane is bit-exact. It consumes the rows at the rate the banks deliver them
-// and annotates, on the frame's last row, the drain of the pipeline: the three groups'
-// latencies A + (M - 1)(1 + period) + 1 (as ConvolutionGroup::latency) and one cycle each for
-// the deskew and the compositor.
+// so that the base plane is bit-exact. (Two shortcuts that change no bit: the weight generator's
+// answers are memoised by phase, and a ray whose alpha has saturated at 1.0 is not composited
+// again, since format.h step 6 adds exactly 0 to it; its samples are still counted.)
+// It consumes the rows at the rate the banks deliver them and annotates, on the frame's last
+// row, the drain of the pipeline: the three groups' latencies A + (M - 1)(1 + period) + 1 (as
+// ConvolutionGroup::latency) and one cycle each for the deskew and the compositor.
 //
 // Cycle estimate = preamble + V^3/N_p (the banks' annotations) + the bank's access latency +
 // the drain, i.e. V^3/N_p + L with L = preamble + 3 + sum over the i, j, k groups of
@@ -45,7 +47,8 @@ class TlmConvolution : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<TlmConvolution> socket;
 
-  TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p, const sc_core::sc_time& memory_cycle);
+  TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
+                 const sc_core::sc_time& memory_cycle);
 
   const FixedCompositor& compositor() const { return comp_; }
   uint64_t samples() const { return samples_; }
@@ -64,12 +67,27 @@ class TlmConvolution : public sc_core::sc_module {
   sc_core::sc_time tm_;
   FixedCompositor comp_;
   int Ni_, Nj_, Nk_, M_, off_, ahead_;
-  std::vector<uint16_t> slice_;                  // the slice being read, real (i, j), j-major
-  std::vector<std::vector<int64_t>> ring_;       // b of the last M slices
-  std::vector<std::vector<SlotRay>> ri_, rj_;    // per ring slot
+  std::vector<uint16_t> slice_;  // the slice being read, real (i, j), j-major, rows of stride_
+  int pad_ = 0;
+  size_t stride_ = 0;
+  std::vector<std::vector<int32_t>> ring_;     // b of the last M slices (stage_bits() <= 30)
+  std::vector<std::vector<SlotRay>> ri_, rj_;  // per ring slot
   std::vector<SliceDDA> dda_;
-  std::vector<int64_t> a_;
-  std::vector<int> wi_, wj_, wk_;
+  std::vector<int32_t> a_;
+  std::vector<int> wi_;                 // [l][i]: tap l of slot i, 0 for a tap outside the volume
+  std::vector<int> wj_;                 // [j][m]
+  std::vector<int64_t> acc_;            // a row of sums
+  std::vector<const int32_t*> ktap_b_;  // the k-group's taps: b of the slices in range, weights
+  std::vector<int64_t> ktap_w_;
+  // The weight generator's answers for the current inv_sigma, by phase (fixed_weights is a
+  // function of the phase and inv_sigma only: a memo, exact).
+  struct WeightTable {
+    std::vector<int> w;
+    std::vector<uint32_t> gen_of;
+    uint32_t gen = 0;
+    double inv_sigma = -1;
+    const int* get(const Kernel& kr, int phase, int phase_bits, double inv_sigma, int weight_frac_bits);
+  } table_;
   uint64_t samples_ = 0, rows_ = 0, voxels_in_ = 0;
   bool frame_done_ = false;
 };
@@ -84,11 +102,18 @@ class TlmTop : public sc_core::sc_module {
 
   Geometry geo;
   sc_core::sc_time memory_cycle, quantum;
+  int word_bytes = 2;  // the banks' word: 1 byte for 8-bit volumes, 2 for 16-bit ones
   sc_core::sc_vector<TlmBank> bank{"bank"};
   std::unique_ptr<TlmAddressGenerator> address_generator;
   std::unique_ptr<TlmConvolution> convolution;
 
-  // The host's backdoor to a bank (debug transport, untimed): read or overwrite one word.
+  // The host's load over the banks' debug ports, what MemoryBank::load stores: voxel (x, y, z) of
+  // the V^3 cube in bank bank_of(x, y, z) at index index_of(x, y, z), padding 0. Row (y, z) of
+  // the cube fills V/N_p consecutive words y V/N_p + z V^2/N_p + q of every bank n, word q being
+  // the voxel of skew index m = q N_p + n, x = (m - y - z) mod V: one debug WRITE per row and bank.
+  void load(const Volume& vol);
+  // The host's backdoor to a bank (debug transport, untimed): read or overwrite one word (a value
+  // wider than the bank's word is truncated to it).
   uint16_t peek(int bank_n, long index);
   void poke(int bank_n, long index, uint16_t value);
   uint64_t loaded_bytes() const { return loaded_bytes_; }

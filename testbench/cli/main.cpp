@@ -13,6 +13,7 @@
 #include "render.h"
 #include "sim/cycle_level.h"
 #include "sim/tables.h"
+#include "sim/tlm_level.h"
 
 namespace {
 
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
     ppconv::register_arch_levels(copt);
+    ppconv::register_tlm_level();
     if (*render) {
       if (!waves.empty() && !level.empty() && level != "cycle")
         throw ppconv::InputError(waves, "--waves", "waves come from the cycle level (--level cycle)");

@@ -1,0 +1,326 @@
+#include "modules/tlm_top.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+namespace ppconv::arch {
+
+long tlm_group_latency(const Geometry& g, int axis) { return g.A + long(g.M - 1) * (1 + g.period(axis)) + 1; }
+
+long tlm_drain_cycles(const Geometry& g) {
+  return tlm_group_latency(g, kI) + tlm_group_latency(g, kJ) + tlm_group_latency(g, kK) + kTlmDeskewLatency +
+         kTlmCompositorLatency;
+}
+
+long tlm_latency(const Geometry& g) { return g.preamble_cycles() + TlmBank::kAccessLatency + tlm_drain_cycles(g); }
+
+// ------------------------------------------------------------------ the convolution block
+
+namespace {
+
+// The row kernels of the passes. On x86-64 with GCC they are also compiled for AVX2 and picked
+// at load time (the integer results are the same: only the instructions differ).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define PPCONV_TLM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PPCONV_TLM_CLONES
+#endif
+
+// acc[i] += w[i] * v[i] (the i-group: a weight per slot)
+PPCONV_TLM_CLONES void mac_u16(int64_t* acc, const int* w, const uint16_t* v, int n) {
+  for (int i = 0; i < n; ++i) acc[i] += int64_t(w[i]) * v[i];
+}
+
+// acc[i] += w * a[i] (the j- and k-groups: one weight per row)
+PPCONV_TLM_CLONES void mac_i32(int64_t* acc, int64_t w, const int32_t* a, int n) {
+  for (int i = 0; i < n; ++i) acc[i] += w * a[i];
+}
+
+// out[i] = fit_signed(R(acc[i], shift), bits): a stage's output format (format.h step 4)
+PPCONV_TLM_CLONES void stage_out(int32_t* out, const int64_t* acc, int n, int shift, Rounding r, int bits,
+                                 bool saturate) {
+  for (int i = 0; i < n; ++i) out[i] = int32_t(fit_signed(round_shift(acc[i], shift, r), bits, saturate));
+}
+
+}  // namespace
+
+TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
+                               const sc_core::sc_time& memory_cycle)
+    : sc_module(name),
+      socket("socket"),
+      geo_(g),
+      fz_(p.fz),
+      cfg_(p.cfg),
+      tm_(memory_cycle),
+      comp_(p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h),
+      Ni_(p.fz.Ni),
+      Nj_(p.fz.Nj),
+      Nk_(p.fz.Nk),
+      M_(p.cfg.kernel.M),
+      off_(p.cfg.kernel.first_tap_offset()),
+      ahead_(M_ - 1 + off_) {
+  const size_t slot_n = size_t(Ni_) * Nj_;
+  pad_ = M_;  // margin of zeros on either side of a row: the i-taps never leave it
+  stride_ = size_t(Ni_) + 2 * size_t(pad_);
+  slice_.assign(stride_ * size_t(Nj_), 0);
+  acc_.assign(size_t(std::max(Ni_, 1)), 0);
+  ring_.assign(size_t(M_), std::vector<int32_t>(slot_n, 0));
+  ri_.assign(size_t(M_), std::vector<SlotRay>(size_t(Ni_)));
+  rj_.assign(size_t(M_), std::vector<SlotRay>(size_t(Nj_)));
+  dda_.resize(size_t(M_));
+  ktap_b_.assign(size_t(M_), nullptr);
+  ktap_w_.assign(size_t(M_), 0);
+  a_.assign(slot_n, 0);
+  wi_.assign(size_t(M_) * size_t(Ni_), 0);
+  wj_.assign(size_t(M_) * size_t(Nj_), 0);
+  const size_t phases = size_t(1) << p.cfg.fmt.phase_bits;
+  table_.w.assign(phases * size_t(M_), 0);
+  table_.gen_of.assign(phases, 0);
+  socket.register_b_transport(this, &TlmConvolution::b_transport);
+}
+
+const int* TlmConvolution::WeightTable::get(const Kernel& kr, int phase, int phase_bits, double inv_s,
+                                            int weight_frac_bits) {
+  if (inv_s != inv_sigma || gen == 0) {
+    inv_sigma = inv_s;
+    ++gen;
+  }
+  int* out = &w[size_t(phase) * size_t(kr.M)];
+  if (gen_of[size_t(phase)] != gen) {
+    fixed_weights(kr, phase, phase_bits, inv_s, weight_frac_bits, out);
+    gen_of[size_t(phase)] = gen;
+  }
+  return out;
+}
+
+void TlmConvolution::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) {
+  const int V = geo_.V;
+  const uint64_t row_bytes = uint64_t(V) * 2, addr = t.get_address();
+  if (t.get_command() != tlm::TLM_WRITE_COMMAND) {
+    t.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+    return;
+  }
+  if (t.get_byte_enable_ptr() || t.get_data_length() != row_bytes || t.get_streaming_width() < row_bytes) {
+    t.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
+  if (addr % row_bytes != 0 || addr / row_bytes >= uint64_t(V) * V) {
+    t.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  const long s = long(addr / row_bytes);
+  const int k = int(s / V), r = int(s % V);
+  row(r, k, reinterpret_cast<const uint16_t*>(t.get_data_ptr()));
+  ++rows_;
+  // The pipelines keep up with the banks: a row costs no time of its own. The frame's last row
+  // leaves through the three groups, the deskew and the compositor.
+  if (k == V - 1 && r == V - 1) delay += tm_ * double(tlm_drain_cycles(geo_));
+  t.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+void TlmConvolution::row(int r, int k, const uint16_t* w) {
+  const Geometry& g = geo_;
+  const int V = g.V;
+  if (k < Nk_) {
+    const int j = g.real(r);
+    if (j < Nj_) {
+      // deskew: real slot i holds virtual vi = i (or V - 1 - i), i.e. skew index (vi + rot) mod V
+      uint16_t* dst = &slice_[size_t(j) * stride_ + size_t(pad_)];
+      const int rot = g.rot(r, k);
+      if (g.d > 0) {
+        int m = rot;
+        for (int i = 0; i < Ni_; ++i) {
+          dst[i] = w[m];
+          if (++m == V) m = 0;
+        }
+      } else {
+        int m = mod(long(V) - 1 + rot, V);
+        for (int i = 0; i < Ni_; ++i) {
+          dst[i] = w[m];
+          if (--m < 0) m = V - 1;
+        }
+      }
+      voxels_in_ += uint64_t(Ni_);
+    }
+  }
+  if (r != V - 1) return;
+  // Slice k is in: the i- and j-passes of slice k, the k-pass of slice k - ahead.
+  if (k < Nk_ + ahead_) slice_step(k);
+  if (k == V - 1) {
+    for (int kp = V; kp < Nk_ + ahead_; ++kp) slice_step(kp);  // V = N_k and ahead > 0: the drain's slices
+    frame_done_ = true;
+  }
+}
+
+// golden-fixed's loop body (shearwarp_fixed.cpp) for slice kp, in the same integer arithmetic:
+// the sums run tap by tap over a row (a tap outside the volume has weight 0 against a zero
+// margin, i.e. it is skipped, as golden-fixed skips it), then R() and the stage format.
+void TlmConvolution::slice_step(int kp) {
+  const Formats& fm = cfg_.fmt;
+  const Kernel& kr = cfg_.kernel;
+  const int M = M_, off = off_, Ni = Ni_, Nj = Nj_, Nk = Nk_;
+  const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
+  const int SB = fm.stage_bits();
+  const bool sat = fm.saturate;
+  const Rounding rnd = fm.rounding;
+  const int64_t vmax = (int64_t(1) << fm.voxel_bits) - 1;
+  const int64_t one_alpha = int64_t(1) << fm.alpha_bits;
+  int64_t* acc = acc_.data();
+  if (kp < Nk) {
+    const int rs = kp % M;
+    const SliceDDA s = slice_dda(fz_, kr, F, kp);
+    dda_[size_t(rs)] = s;
+    const double inv_sigma = s.inv_sigma();
+    auto& ri = ri_[size_t(rs)];
+    auto& rj = rj_[size_t(rs)];
+    for (int i = 0; i < Ni; ++i) {
+      ri[size_t(i)] = slot_ray(s, s.T0i, i, P);
+      const int* w = table_.get(kr, ri[size_t(i)].phase, P, inv_sigma, W);
+      for (int l = 0; l < M; ++l) {
+        const int ii = i + off + l;
+        wi_[size_t(l) * Ni + i] = ii >= 0 && ii < Ni ? w[l] : 0;
+      }
+    }
+    for (int j = 0; j < Nj; ++j) {
+      rj[size_t(j)] = slot_ray(s, s.T0j, j, P);
+      const int* w = table_.get(kr, rj[size_t(j)].phase, P, inv_sigma, W);
+      std::copy(w, w + M, &wj_[size_t(j) * M]);
+    }
+    // i-group: a = R(sum_l w_l v_(i+off+l), W - G)
+    for (int j = 0; j < Nj; ++j) {
+      const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off)];
+      std::fill(acc, acc + Ni, 0);
+      for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
+      stage_out(&a_[size_t(j) * Ni], acc, Ni, W - G, rnd, SB, sat);
+    }
+    // j-group: b = R(sum_m w_m a_(j+off+m), W)
+    auto& b = ring_[size_t(rs)];
+    for (int j = 0; j < Nj; ++j) {
+      const int* w = &wj_[size_t(j) * M];
+      std::fill(acc, acc + Ni, 0);
+      for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
+        mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
+      stage_out(&b[size_t(j) * Ni], acc, Ni, W, rnd, SB, sat);
+    }
+  }
+  const int k = kp - ahead_;
+  if (k < 0) return;
+  // k-group over the slice's M slices, then the rendering pipelines (classification, compositing)
+  const int ks = k % M;
+  const int* wk = table_.get(kr, k_phase(kr, P), P, dda_[size_t(ks)].inv_sigma(), W);
+  const int lo = std::max(0, -(k + off)), hi = std::min(M, Nk - (k + off));
+  const int32_t** bk = ktap_b_.data();
+  int64_t* wt = ktap_w_.data();
+  int taps = 0;
+  for (int n = lo; n < hi; ++n) {
+    bk[taps] = ring_[size_t((k + off + n) % M)].data();
+    wt[taps++] = wk[n];
+  }
+  const auto& rx_all = ri_[size_t(ks)];
+  const auto& ry_all = rj_[size_t(ks)];
+  for (int j = 0; j < Nj; ++j) {
+    const SlotRay& ry = ry_all[size_t(j)];
+    if (!ry.enabled) continue;
+    const size_t row0 = size_t(j) * Ni;
+    for (int i = 0; i < Ni; ++i) {
+      const SlotRay& rx = rx_all[size_t(i)];
+      if (!rx.enabled) continue;
+      if (rx.ray < 0 || rx.ray >= fz_.base_w || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // cannot happen
+      ++samples_;
+      const int u = int(rx.ray), w = int(ry.ray);
+      // A ray whose alpha has saturated at 1.0 takes t = R(0 * alpha, L) = 0: compositing would
+      // leave it exactly as it is (format.h step 6), whatever the sample.
+      if (comp_.alpha_acc(u, w) >= one_alpha) continue;
+      int64_t sum = 0;
+      for (int n = 0; n < taps; ++n) sum += wt[n] * bk[n][row0 + size_t(i)];
+      const int sv = int(std::clamp<int64_t>(round_shift(sum, W + G, rnd), 0, vmax));
+      comp_.composite(u, w, sv);
+    }
+  }
+}
+
+// ------------------------------------------------------------------------------- the top
+
+TlmTop::TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOptions& opt)
+    : sc_module(name), geo(make_geometry(p.cfg, p.fz)), memory_cycle(p.cfg.memory_cycle_ns, sc_core::SC_NS) {
+  const int Np = geo.Np;
+  quantum = memory_cycle * (opt.quantum_cycles > 0 ? opt.quantum_cycles : double(geo.cycles_per_slice));
+  word_bytes = TlmBank::word_bytes_for(p.volume.bits);
+  bank.init(size_t(Np), [&](const char* n, size_t i) { return new TlmBank(n, int(i), geo, memory_cycle, word_bytes); });
+  address_generator =
+      std::make_unique<TlmAddressGenerator>("address_generator", geo, memory_cycle, quantum, word_bytes);
+  convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle);
+  for (int n = 0; n < Np; ++n) address_generator->bank[size_t(n)]->bind(bank[size_t(n)].socket);
+  address_generator->rows.bind(convolution->socket);
+  load(p.volume);
+}
+
+void TlmTop::load(const Volume& vol) {
+  const int V = geo.V, Np = geo.Np, words = geo.cycles_per_row;
+  const unsigned wb = unsigned(word_bytes);
+  std::vector<unsigned char> block(size_t(words) * wb);
+  tlm::tlm_generic_payload t;
+  t.set_command(tlm::TLM_WRITE_COMMAND);
+  t.set_data_ptr(block.data());
+  t.set_data_length(unsigned(words) * wb);
+  t.set_streaming_width(unsigned(words) * wb);
+  const int X = vol.dims[0], Y = vol.dims[1], Z = vol.dims[2];
+  for (int z = 0; z < V; ++z)
+    for (int y = 0; y < V; ++y) {
+      const bool inside = y < Y && z < Z;
+      const uint16_t* src = inside ? &vol.data[vol.index(0, y, z)] : nullptr;
+      for (int n = 0; n < Np; ++n) {
+        int x = mod(long(n) - y - z, V);
+        for (int q = 0; q < words; ++q) {
+          const uint16_t v = inside && x < X ? src[x] : 0;
+          if (wb == 1)
+            block[size_t(q)] = static_cast<unsigned char>(v);
+          else
+            std::memcpy(&block[2 * size_t(q)], &v, 2);
+          x += Np;
+          if (x >= V) x -= V;
+        }
+        t.set_address((uint64_t(y) * words + uint64_t(z) * geo.cycles_per_slice) * wb);
+        const unsigned done = bank[size_t(n)].socket.get_base_export()->transport_dbg(t);
+        if (done != t.get_data_length()) SC_REPORT_ERROR("ppconv/tlm/top", "the host's load of a bank was short");
+        loaded_bytes_ += done;
+      }
+    }
+}
+
+uint16_t TlmTop::peek(int bank_n, long index) {
+  uint16_t v = 0;
+  unsigned char b[2] = {0, 0};
+  tlm::tlm_generic_payload t;
+  t.set_command(tlm::TLM_READ_COMMAND);
+  t.set_address(uint64_t(index) * unsigned(word_bytes));
+  t.set_data_ptr(b);
+  t.set_data_length(unsigned(word_bytes));
+  t.set_streaming_width(unsigned(word_bytes));
+  if (bank.at(size_t(bank_n)).socket.get_base_export()->transport_dbg(t) != unsigned(word_bytes))
+    SC_REPORT_ERROR("ppconv/tlm/top", "peek out of range");
+  if (word_bytes == 1)
+    v = b[0];
+  else
+    std::memcpy(&v, b, 2);
+  return v;
+}
+
+void TlmTop::poke(int bank_n, long index, uint16_t value) {
+  unsigned char b[2];
+  if (word_bytes == 1)
+    b[0] = static_cast<unsigned char>(value);
+  else
+    std::memcpy(b, &value, 2);
+  tlm::tlm_generic_payload t;
+  t.set_command(tlm::TLM_WRITE_COMMAND);
+  t.set_address(uint64_t(index) * unsigned(word_bytes));
+  t.set_data_ptr(b);
+  t.set_data_length(unsigned(word_bytes));
+  t.set_streaming_width(unsigned(word_bytes));
+  if (bank.at(size_t(bank_n)).socket.get_base_export()->transport_dbg(t) != unsigned(word_bytes))
+    SC_REPORT_ERROR("ppconv/tlm/top", "poke out of range");
+}
+
+}  // namespace ppconv::arch
