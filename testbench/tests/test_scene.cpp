@@ -940,11 +940,13 @@ TEST(ConfigElaboration, ExplicitDdaFracBitsAreKept) {
   EXPECT_EQ(elab({1024, 8, 8}, 4, 0, KernelKind::lagrange2, 2, f).fmt.dda_frac_bits, 9);
 }
 
-TEST(ConfigElaboration, AutoDdaFracBitsAbove30NameFormatDdaFracBits) {
+TEST(ConfigElaboration, AutoDdaFracBitsStayWithin30AtTheLargestConfiguration) {
+  // V <= 1024 and phase_bits <= 12 (format.cpp): 12 + 10 + ceil(log2 32) + 2 = 29, and with
+  // M = 33 (the largest the front door takes) 30: the auto rule never exceeds the DDA's 30 bits.
   Formats f;
-  f.phase_bits = 16;  // 16 + 12 + 5 + 2 = 35
-  EXPECT_TRUE(throws_input_error([&] { elab({4096, 8, 8}, 4, 0, KernelKind::aa_box, 32, f); },
-                                 "format.dda_frac_bits", "cfg.toml"));
+  f.phase_bits = 12;
+  EXPECT_EQ(elab({1024, 8, 8}, 4, 0, KernelKind::aa_box, 32, f).fmt.dda_frac_bits, 29);
+  EXPECT_TRUE(throws_input_error([&] { elab({1025, 8, 8}, 1, 0, KernelKind::lagrange2, 2, f); }, "hardware.V", "cfg.toml"));
 }
 
 TEST(ConfigElaboration, CarriesKernelMAndVoxelBits) {
