@@ -15,6 +15,15 @@ constexpr int kMaxLateral = 9;  // M <= 9 at the cycle level
 struct Lateral {
   std::array<std::array<Element, kMaxLateral>, 3> e{};
   int n = 0;  // entries used per group (M)
+  Lateral() = default;
+  Lateral(const Lateral& o) { *this = o; }
+  // sc_signal copies its value at every update: only the entries in use
+  Lateral& operator=(const Lateral& o) {
+    n = o.n;
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < n; ++s) e[size_t(a)][size_t(s)] = o.e[size_t(a)][size_t(s)];
+    return *this;
+  }
   bool operator==(const Lateral& o) const {
     if (n != o.n) return false;
     for (int a = 0; a < 3; ++a)
