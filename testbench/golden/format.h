@@ -1,5 +1,6 @@
 // ppconv — the fixed-point formats (SPEC section 5). THE one place their semantics are written;
-// golden-fixed (shearwarp_fixed.cpp), and the later cycle and rtl levels implement exactly this.
+// golden-fixed (shearwarp_fixed.cpp), the tlm and cycle levels (modules/) and, later, the rtl
+// level implement exactly this.
 // README section "Fixed-point formats" repeats the table for users. Scene keys: format.<name>.
 //
 // Data path of one sample, in hardware order:
