@@ -28,18 +28,24 @@ class ConvolutionStage {
     fold_[head_] = lateral;
     lhead_ = lhead_ == 0 ? left_fold_.size() - 1 : lhead_ - 1;
     left_fold_[lhead_] = left_.step(lateral);
-    const int f = (p + s_) / Np;
-    const int x = A_ - f;
+    if (f_ < 0) f_ = (p + s_) / Np;  // folds crossed: fixed for a stage of a pipeline
+    const int x = A_ - f_;
     if (m + s_ >= V) {
       *path = TapPath::left_folded;
-      return left_fold_[(lhead_ + size_t(x)) % left_fold_.size()];
+      size_t at = lhead_ + size_t(x);
+      if (at >= left_fold_.size()) at -= left_fold_.size();
+      return left_fold_[at];
     }
-    *path = f == 0 ? TapPath::direct : TapPath::folded;
+    *path = f_ == 0 ? TapPath::direct : TapPath::folded;
     return fold(x);
   }
   const DelayLine& left_folding_delay() const { return left_; }
   // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
-  const Element& fold(int x) const { return fold_[(head_ + size_t(x)) % fold_.size()]; }
+  const Element& fold(int x) const {
+    size_t at = head_ + size_t(x);
+    if (at >= fold_.size()) at -= fold_.size();
+    return fold_[at];
+  }
   int index() const { return s_; }
 
  private:
@@ -48,6 +54,7 @@ class ConvolutionStage {
   DelayLine left_;                  // the left-folding delay, V/N_p
   std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays (a ring from lhead_)
   size_t head_ = 0, lhead_ = 0;
+  int f_ = -1;
 };
 
 }  // namespace ppconv::arch
