@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -45,9 +46,11 @@ struct Outcome {
   uint64_t samples, errors, warnings;
 };
 
-Outcome cross_check(const std::string& scene, const std::vector<std::string>& sets, const std::string& mutation = "") {
+Outcome cross_check(const std::string& scene, const std::vector<std::string>& sets, const std::string& mutation = "",
+                    const std::function<void(Prepared&)>& adjust = {}) {
   const json j = in_child([&] {
-    const Prepared p = prepare(load_scene(scene, sets));
+    Prepared p = prepare(load_scene(scene, sets));
+    if (adjust) adjust(p);
     CycleOptions o;
     o.mutation = mutation;
     const CycleResult r = run_cycle_level(p, o);
@@ -63,8 +66,9 @@ Outcome cross_check(const std::string& scene, const std::vector<std::string>& se
           j["samples"], j["errors"], j["warnings"]};
 }
 
-void expect_bit_exact(const std::string& scene, const std::vector<std::string>& sets) {
-  const Outcome o = cross_check(scene, sets);
+void expect_bit_exact(const std::string& scene, const std::vector<std::string>& sets,
+                      const std::function<void(Prepared&)>& adjust = {}) {
+  const Outcome o = cross_check(scene, sets, "", adjust);
   EXPECT_FALSE(o.mismatch) << o.message;
   EXPECT_GT(o.samples, 0u);
   EXPECT_EQ(o.errors, 0u);
@@ -216,6 +220,25 @@ TEST(CycleBitExact, PipelineCountsFrom1To16) {
   for (int np : {1, 2, 8, 16})
     expect_bit_exact("builtin:sphere256", {"volume.name=blobs", "volume.size=16", "kernel.name=lagrange3",
                                            "view.yaw=33", "hardware.pipelines=" + std::to_string(np)});
+}
+TEST(CycleBitExact, TheNumericalExtremes) {
+  // the builtin extreme scenes (sizes reduced where the cycle level would take minutes)
+  expect_bit_exact("builtin:saturated", {});
+  expect_bit_exact("builtin:opaque", {"volume.size=32"});
+  expect_bit_exact("builtin:grazing", {"volume.size=32"});
+  expect_bit_exact("builtin:extreme-perspective", {"volume.size=32"});
+  expect_bit_exact("builtin:transparent-deep", {"volume.size=[64,8,8]"});
+}
+TEST(CycleBitExact, SixteenBitVoxelsAndNarrowTruncatingFormats) {
+  expect_bit_exact("builtin:sphere256", {"volume.name=blobs", "volume.size=24", "kernel.name=lagrange3"}, [](Prepared& p) {
+    for (auto& v : p.volume.data) v = uint16_t(v * 257);  // 0..65535
+    p.volume.bits = 16;
+    p.cfg.fmt.voxel_bits = 16;
+  });
+  expect_bit_exact("builtin:sphere256", {"volume.name=blobs", "volume.size=24", "kernel.name=box", "view.yaw=150",
+                                         "format.weight_frac_bits=8", "format.phase_bits=6", "format.guard_bits=2",
+                                         "format.rounding=truncate", "format.lut_bits=8", "format.alpha_bits=12",
+                                         "format.color_bits=10"});
 }
 TEST(CycleBitExact, VEqualsNp) {
   expect_bit_exact("builtin:sphere256", {"volume.name=blobs", "volume.size=8", "kernel.name=box", "hardware.pipelines=8"});
