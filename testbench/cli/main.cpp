@@ -47,7 +47,12 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
     std::printf("scene         %s\n", scene.file.c_str());
     std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
                 p.fz.perspective ? "perspective" : "parallel");
-    if (r.cycles) std::printf("cycles        %ld (%.2f M cycles/s)\n", *r.cycles, r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0);
+    if (r.cycles) {
+      const double rate = r.extra.contains("simulated_cycles_per_s") ? r.extra["simulated_cycles_per_s"].get<double>()
+                          : r.wall_s > 0                            ? *r.cycles / r.wall_s
+                                                                    : 0.0;
+      std::printf("cycles        %ld (%.2f M cycles/s simulated)\n", *r.cycles, rate / 1e6);
+    }
     std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
                 r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
     if (r.extra.contains("waves"))
@@ -166,6 +171,7 @@ int main(int argc, char** argv) {
     } else if (*render && (!waves_scope.empty() || !waves_window.empty())) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
+    copt.progress = !quiet;
     ppconv::register_arch_levels(copt);
     ppconv::register_tlm_level();
     if (*render) {

@@ -101,7 +101,20 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   r.resources = top.resources();
   const long bound = opt.max_cycles >= 0 ? opt.max_cycles : top.frame_cycles_bound();
   const auto ts = std::chrono::steady_clock::now();
-  sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns * double(bound), sc_core::SC_NS));
+  const sc_core::sc_time cycle(p.cfg.memory_cycle_ns, sc_core::SC_NS);
+  if (opt.progress && bound > 1000000) {
+    // in tenths, so that a long frame says how far it is (sc_start continues where it stopped)
+    long done = 0;
+    for (int part = 1; part <= 10 && sc_core::sc_get_status() != sc_core::SC_STOPPED; ++part) {
+      const long upto = bound * part / 10;
+      sc_core::sc_start(cycle * double(upto - done));
+      done = upto;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+      std::fprintf(stderr, "ppconv: cycle: %3d%% (%ld of %ld cycles, %.1f s)\n", part * 10, done, bound, s);
+    }
+  } else {
+    sc_core::sc_start(cycle * double(bound));
+  }
   r.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
   r.baseplane = top.compositor->baseplane().image();
   r.samples = top.compositor->samples();

@@ -19,6 +19,7 @@ struct CycleOptions {
   // line, or rotate the skew wrongly. Empty: none.
   std::string mutation;
   WaveOptions waves;  // opt-in: --waves FILE.fst [--waves-scope ...] [--waves-window FIRST:LAST]
+  bool progress = false;  // progress lines on stderr for frames of over a million cycles
 };
 
 struct CycleResult {
