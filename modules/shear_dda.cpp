@@ -6,6 +6,11 @@ ShearDDA::ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz
     : geo_(g), kernel_(cfg.kernel), P_(cfg.fmt.phase_bits), W_(cfg.fmt.weight_frac_bits) {
   kphase_ = ppconv::k_phase(kernel_, P_);
   for (int k = 0; k < g.N[kK]; ++k) dda_.push_back(slice_dda(fz, kernel_, cfg.fmt.dda_frac_bits, k));
+  for (int a = 0; a < 2; ++a) {
+    table_[a].resize(size_t(g.N[kK]) * size_t(g.V));
+    for (int k = 0; k < g.N[kK]; ++k)
+      for (int n = 0; n < g.V; ++n) table_[a][size_t(k) * size_t(g.V) + size_t(n)] = compute(Axis(a), n, k);
+  }
   per_slice_ = kernel_.antialiasing();
   const int tables = per_slice_ ? g.N[kK] : 1;
   wtab_.assign(tables, std::vector<int>(size_t(1 << P_) * g.M));
@@ -14,7 +19,7 @@ ShearDDA::ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz
       fixed_weights(kernel_, ph, P_, dda_[t].inv_sigma(), W_, &wtab_[t][size_t(ph) * g.M]);
 }
 
-SlotInfo ShearDDA::slot(Axis axis, int slot, int k) const {
+SlotInfo ShearDDA::compute(Axis axis, int slot, int k) const {
   const SliceDDA& s = dda_[clamp_k(k)];
   const SlotRay r = slot_ray(s, axis == kI ? s.T0i : s.T0j, slot, P_);
   SlotInfo o;

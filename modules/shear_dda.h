@@ -24,8 +24,11 @@ struct SlotInfo {
 class ShearDDA {
  public:
   ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz);
-  // The slot's ray and phase on slice k (k clamped into the volume for padding and preamble).
-  SlotInfo slot(Axis axis, int slot, int k) const;
+  // The slot's ray and phase on slice k (k clamped into the volume for padding and preamble),
+  // from a table the DDA fills once per slice (the value of T0 + slot D, format.h step 2).
+  const SlotInfo& slot(Axis axis, int slot, int k) const {
+    return table_[size_t(axis == kI ? 0 : 1)][size_t(clamp_k(k)) * size_t(geo_.V) + size_t(slot)];
+  }
   // The incremental form the hardware uses: the DDA value of slot n + N_p from that of slot n.
   int64_t dda_value(Axis axis, int slot, int k) const;
   int64_t dda_step(int k) const { return int64_t(geo_.Np) * dda_[clamp_k(k)].D; }
@@ -40,6 +43,8 @@ class ShearDDA {
   Kernel kernel_;
   int P_ = 8, W_ = 10, kphase_ = 0;
   std::vector<SliceDDA> dda_;
+  std::vector<SlotInfo> table_[2];  // [i or j][slice * V + slot]
+  SlotInfo compute(Axis axis, int slot, int k) const;
   // weights: [slice or 0][phase][l]
   std::vector<std::vector<int>> wtab_;
   bool per_slice_ = false;
