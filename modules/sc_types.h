@@ -39,20 +39,15 @@ struct BankRequest {
   bool read = false;
   int64_t index = 0;
   Element coords;
-  bool operator==(const BankRequest& o) const { return read == o.read && index == o.index && coords == o.coords; }
 };
 
 inline std::ostream& operator<<(std::ostream& os, const Element& e) {
   return os << "{v=" << e.v << " at=(" << e.vi << "," << e.vr << "," << e.vk << ")}";
 }
 inline std::ostream& operator<<(std::ostream& os, const Lateral&) { return os << "{lateral}"; }
-inline std::ostream& operator<<(std::ostream& os, const BankRequest& r) { return os << "{read=" << r.read << " index=" << r.index << "}"; }
 inline void sc_trace(sc_core::sc_trace_file* tf, const Element& e, const std::string& n) {
   sc_core::sc_trace(tf, e.v, n + ".v");
 }
 inline void sc_trace(sc_core::sc_trace_file*, const Lateral&, const std::string&) {}
-inline void sc_trace(sc_core::sc_trace_file* tf, const BankRequest& r, const std::string& n) {
-  sc_core::sc_trace(tf, r.index, n + ".index");
-}
 
 }  // namespace ppconv::arch

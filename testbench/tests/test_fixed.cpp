@@ -161,35 +161,31 @@ TEST(ShearDDA, AccumulatedErrorStaysBelowOneWeightStepUpToV1024) {
   const Factorization fz = factorize(v, {1024, 1024, 1024}, kr.phi(), "test");
   Formats f;
   const int F = f.dda_bits(1024, kr.M);
+  const double step = std::ldexp(1.0, -f.phase_bits);
   ASSERT_GT(fz.sigma_max(), 2.0);
-  double worst = 0;
-  for (int k : {0, 1, 511, 1022, 1023}) {
-    const SliceDDA s = slice_dda(fz, kr, F, k);
+  // The worst distance, over the enabled slots of slice k, between the DDA's offset of the ray in
+  // its cell (F fraction bits) and the exact one; with check_cell, the exact offset must lie in
+  // the cell.
+  auto worst_error = [&](int bits, int k, bool check_cell) {
+    const SliceDDA s = slice_dda(fz, kr, bits, k);
+    double worst = 0;
     for (int n = 0; n < 1024; ++n) {
       const SlotRay r = slot_ray(s, s.T0i, n, f.phase_bits);
-      // exact: the ray's position in the cell of slot n
-      const double x = fz.A(k) * double(r.ray) + fz.Bi(k) - kr.phi() - n;
-      const int64_t T = s.T0i + int64_t(n) * s.D;
-      const int64_t rem = (r.ray << F) - T;
-      const double f_fixed = std::ldexp(double((rem * s.A) >> F), -F);
-      if (r.enabled) {
-        worst = std::max(worst, std::fabs(f_fixed - x));
-        EXPECT_GE(x, -std::ldexp(1.0, -f.phase_bits)) << "slice " << k << " slot " << n;
-        EXPECT_LT(x, 1 + std::ldexp(1.0, -f.phase_bits)) << "slice " << k << " slot " << n;
-      }
+      if (!r.enabled) continue;
+      const double x = fz.A(k) * double(r.ray) + fz.Bi(k) - kr.phi() - n;  // exact
+      const int64_t rem = (r.ray << bits) - (s.T0i + int64_t(n) * s.D);
+      worst = std::max(worst, std::fabs(std::ldexp(double((rem * s.A) >> bits), -bits) - x));
+      if (!check_cell) continue;
+      EXPECT_GE(x, -step) << "slice " << k << " slot " << n;
+      EXPECT_LT(x, 1 + step) << "slice " << k << " slot " << n;
     }
-  }
-  std::cout << "DDA: F = " << F << ", worst offset error " << worst << " voxel (one weight step "
-            << std::ldexp(1.0, -f.phase_bits) << ")\n";
-  EXPECT_LT(worst, std::ldexp(1.0, -f.phase_bits));
+    return worst;
+  };
+  double worst = 0;
+  for (int k : {0, 1, 511, 1022, 1023}) worst = std::max(worst, worst_error(F, k, true));
+  std::cout << "DDA: F = " << F << ", worst offset error " << worst << " voxel (one weight step " << step << ")\n";
+  EXPECT_LT(worst, step);
   // And with too few fraction bits it would not: the auto rule is needed.
-  const SliceDDA s = slice_dda(fz, kr, f.phase_bits + 2, 1023);
-  double worst_short = 0;
-  for (int n = 0; n < 1024; ++n) {
-    const SlotRay r = slot_ray(s, s.T0i, n, f.phase_bits);
-    const double x = fz.A(1023) * double(r.ray) + fz.Bi(1023) - kr.phi() - n;
-    const int64_t rem = (r.ray << s.F) - (s.T0i + int64_t(n) * s.D);
-    if (r.enabled) worst_short = std::max(worst_short, std::fabs(std::ldexp(double((rem * s.A) >> s.F), -s.F) - x));
-  }
+  const double worst_short = worst_error(f.phase_bits + 2, 1023, false);
   EXPECT_GT(worst_short, std::ldexp(1.0, -f.phase_bits));
 }
