@@ -6,6 +6,8 @@
 #pragma once
 #include <systemc>
 
+#include <vector>
+
 #include "modules/arch.h"
 #include "modules/sc_types.h"
 
@@ -14,6 +16,34 @@ namespace ppconv::arch {
 // The coordinates and request of pipeline p (virtual) at stream cycle t (may be < 0: preamble,
 // or >= V^3/N_p: drain; neither reads).
 BankRequest address_of(const Geometry& g, long t, int p);
+
+// The bank words of one row of the stream (slice k, row r): for skew index m, the internal
+// index of equation 11, with the row's terms computed once and no division per read.
+class StreamRow {
+ public:
+  explicit StreamRow(const Geometry& g);
+  void start(int r, int k);
+  int vi(int m) const {  // the virtual i that skew index m holds
+    const int v = m - rot_;
+    return v < 0 ? v + g_.V : v;
+  }
+  int64_t index(int m) const {
+    int v = vi(m);
+    if (skew_fault_) v = v == 0 ? g_.V - 1 : v - 1;  // the skew mutation: one rotation step off
+    const int ri = g_.real(v);
+    int s = ri + c_;
+    if (s >= g_.V) s -= g_.V;
+    return q_[size_t(s)] + base_ + ci_ * ri;
+  }
+
+ private:
+  const Geometry& g_;
+  bool skew_fault_;
+  long coef_[3];         // index weight of object axis x, y, z: 0, V/N_p, V^2/N_p
+  long ci_ = 0, base_ = 0;
+  int c_ = 0, rot_ = 0;  // (rj + zk) mod V, the row's rotation
+  std::vector<int> q_;   // s / N_p
+};
 
 class AddressGenerator : public sc_core::sc_module {
  public:
@@ -28,6 +58,10 @@ class AddressGenerator : public sc_core::sc_module {
   void tick();
   const Geometry& geo_;
   long t_ = 0;  // stream cycle of the next request (starts at -preamble)
+  long reads_ = 0;         // V^3/N_p
+  int row_ = 0, k_ = 0, g_ = 0;  // the read's row, slice and cycle in the row (t_ >= 0)
+  StreamRow addr_;
+  std::vector<int> bank_of_pipe_;
 };
 
 }  // namespace ppconv::arch

@@ -21,6 +21,8 @@
 // delays are exactly Table 3's: folding delay 1, left-folding delay V/N_p.
 #pragma once
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -99,16 +101,15 @@ struct Element {
   int16_t vi = 0, vr = 0, vk = 0;  // virtual coordinates (after a group: of its slot)
   uint16_t ph = 0;                 // partial sums: weight phase of the group's slot
   int16_t u = 0, w = 0;            // base-plane ray of the i and j slots
-  bool valid : 1;  // from a real read (not preamble or drain): "-" in Tables 1 and 2
-  bool live : 1;   // on the stream (the address generator's, preamble and drain included)
-  bool last : 1;   // started by the frame's last read: its exit ends the frame
-  bool ei : 1, ej : 1, ek : 1;  // slot enabled along i, j; k in range
-  Element() : valid(false), live(false), last(false), ei(false), ej(false), ek(false) {}
-  bool operator==(const Element& o) const {
-    return v == o.v && id == o.id && m == o.m && vi == o.vi && vr == o.vr && vk == o.vk && ph == o.ph && u == o.u &&
-           w == o.w && valid == o.valid && live == o.live && last == o.last && ei == o.ei && ej == o.ej && ek == o.ek;
-  }
+  bool valid = false;  // from a real read (not preamble or drain): "-" in Tables 1 and 2
+  bool live = false;   // on the stream (the address generator's, preamble and drain included)
+  bool last = false;   // started by the frame's last read: its exit ends the frame
+  bool ei = false, ej = false, ek = false;  // slot enabled along i, j; k in range
+  // 32 bytes without padding: the delay lines and the lateral links copy and compare elements
+  // as plain bytes (the model's hot path)
+  bool operator==(const Element& o) const { return std::memcmp(this, &o, sizeof(Element)) == 0; }
 };
+static_assert(sizeof(Element) == 32 && std::is_trivially_copyable_v<Element>, "Element: 32 bytes, no padding");
 // The real slots of a chain's groups (the slot along i, j from the virtual coordinates; k is
 // never reversed).
 inline int slot_i(const Geometry& g, const Element& e) { return g.real_slot(e.vi); }

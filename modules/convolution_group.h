@@ -36,11 +36,11 @@ class ConvolutionGroup {
   ConvolutionGroup(const std::string& name, Axis axis, int pipe, const Geometry& g, const ShearDDA& shear,
                    GroupFormat fmt, TableMode table = {});
   // One clock. own: this cycle's element entering the group in this pipeline (from the bank or
-  // the previous group); chain_in[s-1] = L_s, the neighbour's chain from the last cycle. Returns
-  // the group's output register (valid one full group latency after its own element).
-  const Element& step(const Element& own, const Element* chain_in);
-  // What this pipeline publishes to its left neighbour for the next cycle: own, L_1 .. L_{M-1}.
-  const Element* chain_out() const { return chain_out_.data(); }
+  // the previous group); chain_in[s-1] = L_s, the neighbour's chain from the last cycle;
+  // publish[0 .. M-1] receives what this pipeline passes to its left neighbour for the next
+  // cycle (own, L_1 .. L_{M-1}). Returns the group's output register (valid one full group
+  // latency after its own element). `own` must not be this group's own register.
+  const Element& step(const Element& own, const Element* chain_in, Element* publish);
   int chain_width() const { return geo_.M; }
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }       // W0-D
@@ -59,7 +59,11 @@ class ConvolutionGroup {
   Axis axis() const { return axis_; }
 
  private:
-  Element start_chain(const Element& own) const;
+  template <int AX>
+  void step_axis(const Element& own, const Element* chain_in, Element* publish);
+  template <int AX>
+  void start_chain(const Element& own, Element* out) const;
+  template <int AX>
   int64_t weight(const Element& chain, int s) const;
 
   std::string name_;
@@ -73,10 +77,12 @@ class ConvolutionGroup {
   Element own_d_;                          // W0-D
   std::vector<ConvolutionStage> stages_;   // index s = 1 .. M-1 used
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
-  std::vector<Element> P_, scratch_;
+  std::vector<Element> P_;                 // the stage registers W{s}-c
+  std::vector<int> tap_l_;                 // real tap index of stage s
+  std::vector<int64_t> table_weight_;      // table mode: base^s
+  int centre_ = 0;                         // the stage whose tap is the centre (tags)
   std::vector<const Element*> tap_;        // this cycle's operands (valid until the next step)
   std::vector<TapPath> path_;
-  std::vector<Element> chain_out_;
   Element chain0_, last_pos_, chain_in_prev_last_;
 };
 

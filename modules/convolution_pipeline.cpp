@@ -6,7 +6,7 @@ namespace ppconv::arch {
 
 ConvolutionPipeline::ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g,
                                          const ShearDDA& shear, const Formats& fmt, TableMode table)
-    : sc_module(name), geo_(g), fmt_(fmt), n_(bank), p_(g.d > 0 ? bank : g.Np - 1 - bank) {
+    : sc_module(name), geo_(g), fmt_(fmt), n_(bank), p_(g.d > 0 ? bank : g.Np - 1 - bank), read_cycles_(long(g.read_cycles())) {
   const int W = fmt.weight_frac_bits, G = fmt.guard_bits;
   GroupFormat gi{W - G, fmt.stage_bits(), fmt.saturate, false, (1 << fmt.voxel_bits) - 1, fmt.rounding};
   GroupFormat gj = gi;
@@ -29,31 +29,36 @@ int ConvolutionPipeline::latency() const {
 }
 
 void ConvolutionPipeline::tick() {
-  // The group boundaries are registers: j takes i's output of the last cycle, k j's.
-  const Element j_in = groups_[kI]->output(), k_in = groups_[kJ]->output();
   const Lateral& in = geo_.d > 0 ? from_right.read() : from_left.read();  // direction selector
   Lateral& out = out_;
   out.n = geo_.M;
-  const ConvolutionGroup* gs[3] = {groups_[kI].get(), groups_[kJ].get(), groups_[kK].get()};
+  // The group boundaries are registers: k takes j's output of the last cycle, j i's. Stepping
+  // k, then j, then i reads each output before its group overwrites it.
+  groups_[kK]->step(groups_[kJ]->output(), in.e[kK].data(), out.e[kK].data());
+  groups_[kJ]->step(groups_[kI]->output(), in.e[kJ].data(), out.e[kJ].data());
   // The own voxel with its sheared position (the coordinates the address generator used).
-  Element own;
+  Element& own = own_;
+  own = Element{};
   if (running_) {
     // the shear block's counters (slice, row, cycle in the row) step like the address generator's
     own.live = true;
     own.m = int16_t(g_ * geo_.Np + p_);
-    own.vi = int16_t(mod(long(own.m) - geo_.rot(row_, k_), geo_.V));
+    int vi = own.m - rot_;
+    if (vi < 0) vi += geo_.V;
+    own.vi = int16_t(vi);
     own.vr = int16_t(row_);
     own.vk = int16_t(k_);
-    own.valid = t_ >= 0 && uint64_t(t_) < geo_.read_cycles();
+    own.valid = t_ >= 0 && t_ < read_cycles_;
     if (own.valid) {
       own.id = int32_t(t_ * geo_.Np + p_);
-      own.last = uint64_t(t_) + 1 == geo_.read_cycles();
+      own.last = t_ + 1 == read_cycles_;
       own.v = voxel.read();
     }
     ++t_;
     if (++g_ == geo_.cycles_per_row) {
       g_ = 0;
       if (++row_ == geo_.V) row_ = 0, ++k_;
+      rot_ = geo_.rot(row_, k_);
     }
   }
   if (frame_start.read() && !running_) {
@@ -63,12 +68,9 @@ void ConvolutionPipeline::tick() {
     k_ = e.vk;
     row_ = e.vr;
     g_ = e.m / geo_.Np;
+    rot_ = geo_.rot(row_, k_);
   }
-  groups_[kI]->step(own, in.e[kI].data());
-  groups_[kJ]->step(j_in, in.e[kJ].data());
-  groups_[kK]->step(k_in, in.e[kK].data());
-  for (int a = 0; a < 3; ++a)
-    for (int s = 0; s < gs[a]->chain_width(); ++s) out.e[size_t(a)][size_t(s)] = gs[a]->chain_out()[s];
+  groups_[kI]->step(own, in.e[kI].data(), out.e[kI].data());
   lateral.write(out);
   sample.write(groups_[kK]->output());
 }

@@ -44,8 +44,10 @@ class ConvolutionPipeline : public sc_core::sc_module {
   // The shear block's stream position: the cycle of the request whose data arrive now (the
   // bank answers one cycle after the address generator asks); idle until frame_start.
   bool running_ = false;
+  long read_cycles_ = 0;  // V^3/N_p
   long t_ = 0;
-  int k_ = 0, row_ = 0, g_ = 0;
+  int k_ = 0, row_ = 0, g_ = 0, rot_ = 0;
+  Element own_;  // the own voxel entering the i group
 };
 
 }  // namespace ppconv::arch

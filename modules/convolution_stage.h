@@ -27,7 +27,7 @@ class ConvolutionStage {
     head_ = head_ == 0 ? fold_.size() - 1 : head_ - 1;
     fold_[head_] = lateral;
     lhead_ = lhead_ == 0 ? left_fold_.size() - 1 : lhead_ - 1;
-    left_fold_[lhead_] = left_.step(lateral);
+    left_.step(lateral, &left_fold_[lhead_]);
     if (f_ < 0) f_ = (p + s_) / Np;  // folds crossed: fixed for a stage of a pipeline
     const int x = A_ - f_;
     if (m + s_ >= V) {

@@ -15,18 +15,19 @@ class DelayLine {
   DelayLine(std::string name, int length) : name_(std::move(name)), buf_(size_t(length)) {}
   int length() const { return int(buf_.size()); }
   const std::string& name() const { return name_; }
-  // One clock: returns the element that entered length() cycles ago, takes `in`.
-  Element step(const Element& in) {
+  // One clock: *out = the element that entered length() cycles ago; the line takes `in`
+  // (in and out are distinct registers).
+  void step(const Element& in, Element* out) {
     last_in_ = {in.id, in.valid};
     if (buf_.empty()) {
-      last_out_ = last_in_;
-      return in;
+      *out = in;
+    } else {
+      Element& cell = buf_[pos_];
+      *out = cell;
+      cell = in;
+      if (++pos_ == buf_.size()) pos_ = 0;
     }
-    Element out = buf_[pos_];
-    buf_[pos_] = in;
-    if (++pos_ == buf_.size()) pos_ = 0;
-    last_out_ = {out.id, out.valid};
-    return out;
+    last_out_ = {out->id, out->valid};
   }
   // The tags at the line's input and output in the last clock (its ports, for tag tracking:
   // Table 3).

@@ -4,6 +4,7 @@
 #include <systemc>
 
 #include <array>
+#include <cstring>
 #include <ostream>
 
 #include "modules/arch.h"
@@ -17,18 +18,17 @@ struct Lateral {
   int n = 0;  // entries used per group (M)
   Lateral() = default;
   Lateral(const Lateral& o) { *this = o; }
-  // sc_signal copies its value at every update: only the entries in use
+  // sc_signal copies and compares its value at every write and update: only the entries in use
   Lateral& operator=(const Lateral& o) {
+    if (this == &o) return *this;
     n = o.n;
-    for (int a = 0; a < 3; ++a)
-      for (int s = 0; s < n; ++s) e[size_t(a)][size_t(s)] = o.e[size_t(a)][size_t(s)];
+    for (int a = 0; a < 3; ++a) std::memcpy(e[size_t(a)].data(), o.e[size_t(a)].data(), size_t(n) * sizeof(Element));
     return *this;
   }
   bool operator==(const Lateral& o) const {
     if (n != o.n) return false;
     for (int a = 0; a < 3; ++a)
-      for (int s = 0; s < n; ++s)
-        if (!(e[size_t(a)][size_t(s)] == o.e[size_t(a)][size_t(s)])) return false;
+      if (std::memcmp(e[size_t(a)].data(), o.e[size_t(a)].data(), size_t(n) * sizeof(Element)) != 0) return false;
     return true;
   }
 };

@@ -13,10 +13,11 @@ ShearDDA::ShearDDA(const Geometry& g, const Config& cfg, const Factorization& fz
   }
   per_slice_ = kernel_.antialiasing();
   const int tables = per_slice_ ? g.N[kK] : 1;
-  wtab_.assign(tables, std::vector<int>(size_t(1 << P_) * g.M));
+  wstride_ = size_t(1 << P_) * size_t(g.M);
+  wtab_.assign(size_t(tables) * wstride_, 0);
   for (int t = 0; t < tables; ++t)
     for (int ph = 0; ph < (1 << P_); ++ph)
-      fixed_weights(kernel_, ph, P_, dda_[t].inv_sigma(), W_, &wtab_[t][size_t(ph) * g.M]);
+      fixed_weights(kernel_, ph, P_, dda_[t].inv_sigma(), W_, &wtab_[size_t(t) * wstride_ + size_t(ph) * g.M]);
 }
 
 SlotInfo ShearDDA::compute(Axis axis, int slot, int k) const {
@@ -35,8 +36,5 @@ int64_t ShearDDA::dda_value(Axis axis, int slot, int k) const {
   return (axis == kI ? s.T0i : s.T0j) + int64_t(slot) * s.D;
 }
 
-const int* ShearDDA::weights(int phase, int k) const {
-  return &wtab_[per_slice_ ? clamp_k(k) : 0][size_t(phase) * geo_.M];
-}
 
 }  // namespace ppconv::arch

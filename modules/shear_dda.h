@@ -34,7 +34,9 @@ class ShearDDA {
   int64_t dda_step(int k) const { return int64_t(geo_.Np) * dda_[clamp_k(k)].D; }
   // Stage weights (M values, real tap order) for a phase on slice k; the k-sample's phase is
   // fixed (k_phase).
-  const int* weights(int phase, int k) const;
+  const int* weights(int phase, int k) const {
+    return &wtab_[(per_slice_ ? size_t(clamp_k(k)) * wstride_ : 0) + size_t(phase) * size_t(geo_.M)];
+  }
   int k_phase() const { return kphase_; }
   int clamp_k(int k) const { return k < 0 ? 0 : (k >= geo_.N[kK] ? geo_.N[kK] - 1 : k); }
 
@@ -46,7 +48,8 @@ class ShearDDA {
   std::vector<SlotInfo> table_[2];  // [i or j][slice * V + slot]
   SlotInfo compute(Axis axis, int slot, int k) const;
   // weights: [slice or 0][phase][l]
-  std::vector<std::vector<int>> wtab_;
+  std::vector<int> wtab_;
+  size_t wstride_ = 0;
   bool per_slice_ = false;
 };
 
