@@ -1,6 +1,9 @@
 #include "modules/convolution_group.h"
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <utility>
 
 namespace ppconv::arch {
 
@@ -26,6 +29,8 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
   centre_ = -g.off_stream(axis);
   tap_.assign(size_t(M), &own_d_);
   path_.assign(size_t(M), TapPath::direct);
+  if (M < 1 || M > kMaxTaps) throw std::invalid_argument(name + ": M = " + std::to_string(M) + " outside 1 .. 9");
+  step_ = step_fn(axis, M);
 }
 
 int ConvolutionGroup::latency() const { return geo_.A + (geo_.M - 1) * int(1 + period()) + 1; }
@@ -81,10 +86,10 @@ static inline void take_tags(Element* c, const Element& t) {
   }
 }
 
-template <int AX>
+template <int AX, int M>
 void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, Element* publish) {
   const Geometry& g = geo_;
-  const int M = g.M, sc = centre_;
+  const int sc = centre_;
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
   last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
   chain_in_prev_last_ = chain_in[M - 1];
@@ -125,13 +130,20 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
   for (int s = 1; s < M; ++s) publish[s] = lat[s];
 }
 
-const Element& ConvolutionGroup::step(const Element& own, const Element* chain_in, Element* publish) {
-  switch (axis_) {
-    case kI: step_axis<kI>(own, chain_in, publish); break;
-    case kJ: step_axis<kJ>(own, chain_in, publish); break;
-    case kK: step_axis<kK>(own, chain_in, publish); break;
-  }
-  return P_[P_.size() - 1];
+// The step of each axis and M (compile-time, so that the stage loops unroll), picked once.
+namespace {
+template <int AX, int... Ms>
+constexpr std::array<ConvolutionGroup::StepFn, sizeof...(Ms)> step_table(std::integer_sequence<int, Ms...>) {
+  return {&ConvolutionGroup::step_axis<AX, Ms + 1>...};
+}
+}  // namespace
+
+ConvolutionGroup::StepFn ConvolutionGroup::step_fn(Axis axis, int M) {
+  static const auto ti = step_table<kI>(std::make_integer_sequence<int, kMaxTaps>{});
+  static const auto tj = step_table<kJ>(std::make_integer_sequence<int, kMaxTaps>{});
+  static const auto tk = step_table<kK>(std::make_integer_sequence<int, kMaxTaps>{});
+  const auto& t = axis == kI ? ti : axis == kJ ? tj : tk;
+  return t.at(size_t(M - 1));
 }
 
 }  // namespace ppconv::arch

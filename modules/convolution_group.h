@@ -40,7 +40,14 @@ class ConvolutionGroup {
   // publish[0 .. M-1] receives what this pipeline passes to its left neighbour for the next
   // cycle (own, L_1 .. L_{M-1}). Returns the group's output register (valid one full group
   // latency after its own element). `own` must not be this group's own register.
-  const Element& step(const Element& own, const Element* chain_in, Element* publish);
+  const Element& step(const Element& own, const Element* chain_in, Element* publish) {
+    (this->*step_)(own, chain_in, publish);
+    return P_[P_.size() - 1];
+  }
+  static constexpr int kMaxTaps = 9;  // M at the cycle level
+  using StepFn = void (ConvolutionGroup::*)(const Element&, const Element*, Element*);
+  template <int AX, int M>
+  void step_axis(const Element& own, const Element* chain_in, Element* publish);
   int chain_width() const { return geo_.M; }
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }       // W0-D
@@ -59,8 +66,7 @@ class ConvolutionGroup {
   Axis axis() const { return axis_; }
 
  private:
-  template <int AX>
-  void step_axis(const Element& own, const Element* chain_in, Element* publish);
+  static StepFn step_fn(Axis axis, int M);
   template <int AX>
   void start_chain(const Element& own, Element* out) const;
   template <int AX>
@@ -80,7 +86,8 @@ class ConvolutionGroup {
   std::vector<Element> P_;                 // the stage registers W{s}-c
   std::vector<int> tap_l_;                 // real tap index of stage s
   std::vector<int64_t> table_weight_;      // table mode: base^s
-  int centre_ = 0;                         // the stage whose tap is the centre (tags)
+  int centre_ = 0;
+  StepFn step_ = nullptr;                         // the stage whose tap is the centre (tags)
   std::vector<const Element*> tap_;        // this cycle's operands (valid until the next step)
   std::vector<TapPath> path_;
   Element chain0_, last_pos_, chain_in_prev_last_;

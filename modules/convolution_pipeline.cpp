@@ -34,8 +34,8 @@ void ConvolutionPipeline::tick() {
   out.n = geo_.M;
   // The group boundaries are registers: k takes j's output of the last cycle, j i's. Stepping
   // k, then j, then i reads each output before its group overwrites it.
-  groups_[kK]->step(groups_[kJ]->output(), in.e[kK].data(), out.e[kK].data());
-  groups_[kJ]->step(groups_[kI]->output(), in.e[kJ].data(), out.e[kJ].data());
+  groups_[kK]->step(groups_[kJ]->output(), in.group(kK), out.group(kK));
+  groups_[kJ]->step(groups_[kI]->output(), in.group(kJ), out.group(kJ));
   // The own voxel with its sheared position (the coordinates the address generator used).
   Element& own = own_;
   own = Element{};
@@ -70,7 +70,7 @@ void ConvolutionPipeline::tick() {
     g_ = e.m / geo_.Np;
     rot_ = geo_.rot(row_, k_);
   }
-  groups_[kI]->step(own, in.e[kI].data(), out.e[kI].data());
+  groups_[kI]->step(own, in.group(kI), out.group(kI));
   lateral.write(out);
   sample.write(groups_[kK]->output());
 }

@@ -18,32 +18,32 @@ class ConvolutionStage {
  public:
   ConvolutionStage(const std::string& name, int s, int A, int left_fold_len)
       : s_(s), A_(A), fold_(size_t(A) + 1), left_(name + ".left_folding_delay", left_fold_len),
-        left_fold_(size_t(A > 0 ? A : 1)) {}
+        left_fold_(size_t(A > 0 ? A : 1)), nfold_(fold_.size()), nleft_(left_fold_.size()) {}
   // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
   // whose own element has skew index m in pipeline p (the selector); `path` reports the choice.
   // The reference holds until the next clock.
   const Element& tap(const Element& lateral, int p, int m, int Np, int V, TapPath* path) {
     // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - V/N_p - x)
-    head_ = head_ == 0 ? fold_.size() - 1 : head_ - 1;
+    head_ = head_ == 0 ? nfold_ - 1 : head_ - 1;
     fold_[head_] = lateral;
-    lhead_ = lhead_ == 0 ? left_fold_.size() - 1 : lhead_ - 1;
+    lhead_ = lhead_ == 0 ? nleft_ - 1 : lhead_ - 1;
     left_.step(lateral, &left_fold_[lhead_]);
     if (f_ < 0) f_ = (p + s_) / Np;  // folds crossed: fixed for a stage of a pipeline
-    const int x = A_ - f_;
+    const size_t x = size_t(A_ - f_);
     if (m + s_ >= V) {
       *path = TapPath::left_folded;
-      size_t at = lhead_ + size_t(x);
-      if (at >= left_fold_.size()) at -= left_fold_.size();
+      size_t at = lhead_ + x;
+      if (at >= nleft_) at -= nleft_;
       return left_fold_[at];
     }
     *path = f_ == 0 ? TapPath::direct : TapPath::folded;
-    return fold(x);
+    return fold(int(x));
   }
   const DelayLine& left_folding_delay() const { return left_; }
   // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
   const Element& fold(int x) const {
     size_t at = head_ + size_t(x);
-    if (at >= fold_.size()) at -= fold_.size();
+    if (at >= nfold_) at -= nfold_;
     return fold_[at];
   }
   int index() const { return s_; }
@@ -53,6 +53,7 @@ class ConvolutionStage {
   std::vector<Element> fold_;       // the folding delays, 1 cycle each (a ring from head_)
   DelayLine left_;                  // the left-folding delay, V/N_p
   std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays (a ring from lhead_)
+  size_t nfold_, nleft_;            // their lengths
   size_t head_ = 0, lhead_ = 0;
   int f_ = -1;
 };

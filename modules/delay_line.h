@@ -12,20 +12,20 @@ namespace ppconv::arch {
 class DelayLine {
  public:
   DelayLine() = default;
-  DelayLine(std::string name, int length) : name_(std::move(name)), buf_(size_t(length)) {}
+  DelayLine(std::string name, int length) : name_(std::move(name)), buf_(size_t(length)), n_(size_t(length)) {}
   int length() const { return int(buf_.size()); }
   const std::string& name() const { return name_; }
   // One clock: *out = the element that entered length() cycles ago; the line takes `in`
   // (in and out are distinct registers).
   void step(const Element& in, Element* out) {
     last_in_ = {in.id, in.valid};
-    if (buf_.empty()) {
+    if (n_ == 0) {
       *out = in;
     } else {
       Element& cell = buf_[pos_];
       *out = cell;
       cell = in;
-      if (++pos_ == buf_.size()) pos_ = 0;
+      if (++pos_ == n_) pos_ = 0;
     }
     last_out_ = {out->id, out->valid};
   }
@@ -42,7 +42,7 @@ class DelayLine {
  private:
   std::string name_;
   std::vector<Element> buf_;
-  size_t pos_ = 0;
+  size_t n_ = 0, pos_ = 0;
   Tag last_in_, last_out_;
 };
 

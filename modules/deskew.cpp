@@ -4,6 +4,7 @@ namespace ppconv::arch {
 
 Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name), geo_(g) {
   lanes_.resize(size_t(g.Np));
+  for (int i = 0; i < g.V; ++i) lane_of_.push_back(i % g.Np);
   in.init(g.Np);
   slot.init(g.Np);
   sample.init(g.Np);
@@ -14,19 +15,19 @@ Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name
 }
 
 void Deskew::tick() {
-  std::vector<Element>& lanes = lanes_;
-  std::fill(lanes.begin(), lanes.end(), Element{});
-  for (int n = 0; n < geo_.Np; ++n) {
+  const int Np = geo_.Np;
+  const Element** lanes = lanes_.data();
+  std::fill(lanes_.begin(), lanes_.end(), nullptr);
+  for (int n = 0; n < Np; ++n) {
     const Element& e = in[size_t(n)].read();
     if (e.last && frame_end_ < 0) frame_end_ = cycle_;
     if (!sample_enabled(geo_, e)) continue;
-    lanes[size_t(mod(slot_i(geo_, e), geo_.Np))] = e;  // distinct slots of one row: distinct lanes
+    lanes[lane_of_[size_t(slot_i(geo_, e))]] = &e;  // distinct slots of one row: distinct lanes
   }
-  for (int n = 0; n < geo_.Np; ++n) {
-    const Element& e = lanes[size_t(n)];
-    const bool on = sample_enabled(geo_, e);
-    Lane l;
-    if (on) l = {true, slot_i(geo_, e), slot_j(geo_, e), slot_k(e), e.u, e.w, uint32_t(e.v)};
+  for (int n = 0; n < Np; ++n) {
+    const Element* e = lanes[n];
+    Lane l;  // none: all zero
+    if (e) l = {true, slot_i(geo_, *e), slot_j(geo_, *e), slot_k(*e), e->u, e->w, uint32_t(e->v)};
     slot[size_t(n)].write(l.slot_word());
     sample[size_t(n)].write(l.sample_word());
   }

@@ -29,7 +29,8 @@ class Deskew : public sc_core::sc_module {
   void tick();
   const Geometry& geo_;
   long cycle_ = 0, frame_end_ = -1;
-  std::vector<Element> lanes_;
+  std::vector<const Element*> lanes_;  // this cycle's sample by rendering pipeline
+  std::vector<int> lane_of_;           // i mod N_p
 };
 
 // An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).

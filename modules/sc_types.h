@@ -14,22 +14,22 @@ namespace ppconv::arch {
 // The lateral link of one pipeline: the chain values it passes to its neighbour, per group.
 constexpr int kMaxLateral = 9;  // M <= 9 at the cycle level
 struct Lateral {
-  std::array<std::array<Element, kMaxLateral>, 3> e{};
+  // group a's M entries at e[a M .. a M + M - 1]: one block, copied and compared at once
+  std::array<Element, 3 * kMaxLateral> e{};
   int n = 0;  // entries used per group (M)
   Lateral() = default;
   Lateral(const Lateral& o) { *this = o; }
+  Element* group(int a) { return e.data() + size_t(a) * size_t(n); }
+  const Element* group(int a) const { return e.data() + size_t(a) * size_t(n); }
   // sc_signal copies and compares its value at every write and update: only the entries in use
   Lateral& operator=(const Lateral& o) {
     if (this == &o) return *this;
     n = o.n;
-    for (int a = 0; a < 3; ++a) std::memcpy(e[size_t(a)].data(), o.e[size_t(a)].data(), size_t(n) * sizeof(Element));
+    std::memcpy(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element));
     return *this;
   }
   bool operator==(const Lateral& o) const {
-    if (n != o.n) return false;
-    for (int a = 0; a < 3; ++a)
-      if (std::memcmp(e[size_t(a)].data(), o.e[size_t(a)].data(), size_t(n) * sizeof(Element)) != 0) return false;
-    return true;
+    return n == o.n && std::memcmp(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element)) == 0;
   }
 };
 
