@@ -13,7 +13,8 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
   const int M = g.M;
   own_fold_ = DelayLine(name + ".folding_delay", g.mutated("folding", g.A));
   for (int s = 0; s < M; ++s)
-    stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.mutated("left_folding", g.cycles_per_row));
+    stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.mutated("left_folding", g.cycles_per_row),
+                         pipe, g.Np, g.V);
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
   for (int s = 0; s + 1 < M; ++s)
     pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname,
@@ -22,11 +23,13 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
   P_.assign(size_t(M), Element{});
   for (int s = 0; s < M; ++s) {
     tap_l_.push_back(g.tap_of_stage(s, axis));
+    tap_pos_.push_back(g.off + tap_l_.back());
     int64_t w = 1;
     for (int x = 0; x < s; ++x) w *= table.base;
     table_weight_.push_back(w);
   }
   centre_ = -g.off_stream(axis);
+  n_axis_ = g.N[axis];
   tap_.assign(size_t(M), &own_d_);
   path_.assign(size_t(M), TapPath::direct);
   if (M < 1 || M > kMaxTaps) throw std::invalid_argument(name + ": M = " + std::to_string(M) + " outside 1 .. 9");
@@ -64,11 +67,10 @@ template <int AX>
 inline int64_t ConvolutionGroup::weight(const Element& c, int s) const {
   if (table_.on) return table_weight_[size_t(s)];
   const Geometry& g = geo_;
-  const int l = tap_l_[size_t(s)];
   const int slot = AX == kI ? slot_i(g, c) : AX == kJ ? slot_j(g, c) : slot_k(c);
-  const int pos = slot + g.off + l;
-  if (pos < 0 || pos >= g.N[AX]) return 0;  // taps outside the volume read 0
-  return shear_.weights(c.ph, c.vk)[l];
+  const unsigned pos = unsigned(slot + tap_pos_[size_t(s)]);
+  if (pos >= unsigned(n_axis_)) return 0;  // taps outside the volume read 0
+  return shear_.weights(c.ph, c.vk)[tap_l_[size_t(s)]];
 }
 
 // Copies the slot tags of the earlier groups from the centre tap (the one always inside the
@@ -88,7 +90,6 @@ static inline void take_tags(Element* c, const Element& t) {
 
 template <int AX, int M>
 void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, Element* publish) {
-  const Geometry& g = geo_;
   const int sc = centre_;
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
   last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
@@ -103,7 +104,7 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
     Element& c = P[s];
     pdelay_[size_t(s - 1)].step(P[s - 1], &c);
     TapPath path;
-    const Element& t = stages_[size_t(s)].tap(lat[s], p_, c.m, g.Np, g.V, &path);
+    const Element& t = stages_[size_t(s)].tap(lat[s], c.m, &path);
     if (s == sc) take_tags<AX>(&c, t);
     c.v += weight<AX>(c, s) * t.v;
     tap_[size_t(s)] = &t;

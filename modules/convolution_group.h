@@ -85,6 +85,8 @@ class ConvolutionGroup {
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
   std::vector<Element> P_;                 // the stage registers W{s}-c
   std::vector<int> tap_l_;                 // real tap index of stage s
+  std::vector<int> tap_pos_;               // its offset from the slot: off + l
+  int n_axis_ = 0;                         // N along the axis: taps outside read 0
   std::vector<int64_t> table_weight_;      // table mode: base^s
   int centre_ = 0;
   StepFn step_ = nullptr;                         // the stage whose tap is the centre (tags)

@@ -29,7 +29,10 @@ struct Lateral {
     return *this;
   }
   bool operator==(const Lateral& o) const {
-    return n == o.n && std::memcmp(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element)) == 0;
+    if (n != o.n) return false;
+    for (int x = 0; x < 3 * n; ++x)  // (entries differ in their first bytes, the value and tag, as a rule)
+      if (!(e[size_t(x)] == o.e[size_t(x)])) return false;
+    return true;
   }
 };
 
