@@ -72,20 +72,27 @@ Volume make_phantom(const std::string& name, std::array<int, 3> d, int period) {
   Volume v(d[0], d[1], d[2], 8);
   const double cx = (d[0] - 1) / 2.0, cy = (d[1] - 1) / 2.0, cz = (d[2] - 1) / 2.0;
   const double side = std::min({d[0], d[1], d[2]});
+  // the phantom's name, once (not per voxel)
+  enum { cube, checker, sphere, blobs, engine, other } kind = name == "cube"      ? cube
+                                                              : name == "checker" ? checker
+                                                              : name == "sphere"  ? sphere
+                                                              : name == "blobs"   ? blobs
+                                                              : name == "engine"  ? engine
+                                                                                  : other;
   for (int z = 0; z < d[2]; ++z)
     for (int y = 0; y < d[1]; ++y)
       for (int x = 0; x < d[0]; ++x) {
         double val = 0;
-        if (name == "cube") {
+        if (kind == cube) {
           val = (x > 0 && y > 0 && z > 0 && x < d[0] - 1 && y < d[1] - 1 && z < d[2] - 1) ? 255 : 0;
-        } else if (name == "checker") {
+        } else if (kind == checker) {
           const int cell = std::max(1, period / 2);
           val = (((x / cell) + (y / cell) + (z / cell)) % 2) ? 0 : 255;
-        } else if (name == "sphere") {
+        } else if (kind == sphere) {
           const double r = std::sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz));
           const double R = 0.45 * side;
           val = r < R ? 255.0 * (1.0 - r / R) : 0;
-        } else if (name == "blobs") {
+        } else if (kind == blobs) {
           // Smooth and asymmetric: three Gaussian blobs of different sizes and peaks.
           const double u = x / double(d[0]), w = y / double(d[1]), t = z / double(d[2]);
           struct B { double x, y, z, r, peak; };
@@ -95,7 +102,7 @@ Volume make_phantom(const std::string& name, std::array<int, 3> d, int period) {
             val += b.peak * std::exp(-r2);
           }
           val = std::min(val, 255.0);
-        } else if (name == "engine") {
+        } else if (kind == engine) {
           // A block (walls of density 200 around a core of 110) with bores along y and x of
           // different radii (empty, or filled with a 60 liner), and a ribbed top.
           const double u = x / double(d[0]), w = y / double(d[1]), t = z / double(d[2]);
