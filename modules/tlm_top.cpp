@@ -43,6 +43,11 @@ PPCONV_TLM_CLONES void stage_out(int32_t* out, const int64_t* acc, int n, int sh
   for (int i = 0; i < n; ++i) out[i] = int32_t(fit_signed(round_shift(acc[i], shift, r), bits, saturate));
 }
 
+// out[i] = clamp(R(acc[i], shift), 0, vmax): the k-pass's scalar (format.h step 4)
+PPCONV_TLM_CLONES void sample_out(int32_t* out, const int64_t* acc, int n, int shift, Rounding r, int64_t vmax) {
+  for (int i = 0; i < n; ++i) out[i] = int32_t(std::clamp<int64_t>(round_shift(acc[i], shift, r), 0, vmax));
+}
+
 }  // namespace
 
 TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
@@ -65,8 +70,10 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   stride_ = size_t(Ni_) + 2 * size_t(pad_);
   slice_.assign(stride_ * size_t(Nj_), 0);
   acc_.assign(size_t(std::max(Ni_, 1)), 0);
+  sv_.assign(size_t(std::max(Ni_, 1)), 0);
   ring_.assign(size_t(M_), std::vector<int32_t>(slot_n, 0));
-  ri_.assign(size_t(M_), std::vector<SlotRay>(size_t(Ni_)));
+  ri_.assign(size_t(M_), {});
+  for (auto& v : ri_) v.reserve(size_t(Ni_));
   rj_.assign(size_t(M_), std::vector<SlotRay>(size_t(Nj_)));
   dda_.resize(size_t(M_));
   ktap_b_.assign(size_t(M_), nullptr);
@@ -174,9 +181,11 @@ void TlmConvolution::slice_step(int kp) {
     const double inv_sigma = s.inv_sigma();
     auto& ri = ri_[size_t(rs)];
     auto& rj = rj_[size_t(rs)];
+    ri.clear();
     for (int i = 0; i < Ni; ++i) {
-      ri[size_t(i)] = slot_ray(s, s.T0i, i, P);
-      const int* w = table_.get(kr, ri[size_t(i)].phase, P, inv_sigma, W);
+      const SlotRay rx = slot_ray(s, s.T0i, i, P);
+      if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) ri.push_back({i, int(rx.ray)});  // (else: cannot happen)
+      const int* w = table_.get(kr, rx.phase, P, inv_sigma, W);
       for (int l = 0; l < M; ++l) {
         const int ii = i + off + l;
         wi_[size_t(l) * Ni + i] = ii >= 0 && ii < Ni ? w[l] : 0;
@@ -219,23 +228,21 @@ void TlmConvolution::slice_step(int kp) {
   }
   const auto& rx_all = ri_[size_t(ks)];
   const auto& ry_all = rj_[size_t(ks)];
+  int32_t* sv = sv_.data();
   for (int j = 0; j < Nj; ++j) {
     const SlotRay& ry = ry_all[size_t(j)];
-    if (!ry.enabled) continue;
+    if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
     const size_t row0 = size_t(j) * Ni;
-    for (int i = 0; i < Ni; ++i) {
-      const SlotRay& rx = rx_all[size_t(i)];
-      if (!rx.enabled) continue;
-      if (rx.ray < 0 || rx.ray >= fz_.base_w || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // cannot happen
-      ++samples_;
-      const int u = int(rx.ray), w = int(ry.ray);
+    std::fill(acc, acc + Ni, 0);
+    for (int n = 0; n < taps; ++n) mac_i32(acc, wt[n], bk[n] + row0, Ni);
+    sample_out(sv, acc, Ni, W + G, rnd, vmax);
+    const int w = int(ry.ray);
+    samples_ += rx_all.size();
+    for (const Sample& x : rx_all) {
       // A ray whose alpha has saturated at 1.0 takes t = R(0 * alpha, L) = 0: compositing would
       // leave it exactly as it is (format.h step 6), whatever the sample.
-      if (comp_.alpha_acc(u, w) >= one_alpha) continue;
-      int64_t sum = 0;
-      for (int n = 0; n < taps; ++n) sum += wt[n] * bk[n][row0 + size_t(i)];
-      const int sv = int(std::clamp<int64_t>(round_shift(sum, W + G, rnd), 0, vmax));
-      comp_.composite(u, w, sv);
+      if (comp_.alpha_acc(x.u, w) >= one_alpha) continue;
+      comp_.composite(x.u, w, sv[x.i]);
     }
   }
 }

@@ -71,12 +71,18 @@ class TlmConvolution : public sc_core::sc_module {
   int pad_ = 0;
   size_t stride_ = 0;
   std::vector<std::vector<int32_t>> ring_;     // b of the last M slices (stage_bits() <= 30)
-  std::vector<std::vector<SlotRay>> ri_, rj_;  // per ring slot
+  // The enabled i-slots of a slice whose ray lies on the base plane: the samples of each row.
+  struct Sample {
+    int i, u;
+  };
+  std::vector<std::vector<Sample>> ri_;  // per ring slot
+  std::vector<std::vector<SlotRay>> rj_;  // per ring slot
   std::vector<SliceDDA> dda_;
   std::vector<int32_t> a_;
   std::vector<int> wi_;                 // [l][i]: tap l of slot i, 0 for a tap outside the volume
   std::vector<int> wj_;                 // [j][m]
   std::vector<int64_t> acc_;            // a row of sums
+  std::vector<int32_t> sv_;             // a row of the k-pass's samples
   std::vector<const int32_t*> ktap_b_;  // the k-group's taps: b of the slices in range, weights
   std::vector<int64_t> ktap_w_;
   // The weight generator's answers for the current inv_sigma, by phase (fixed_weights is a
