@@ -13,3 +13,5 @@ add_executable(ppconv_tlm_tests ${CMAKE_CURRENT_LIST_DIR}/../testbench/tests/tes
 target_compile_options(ppconv_tlm_tests PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_tlm_tests PRIVATE ppconv_arch GTest::gtest_main)
 gtest_discover_tests(ppconv_tlm_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# The convolution block's arithmetic runs on the SystemC thread and one worker (std::thread).
+target_link_libraries(ppconv_arch PRIVATE Threads::Threads)

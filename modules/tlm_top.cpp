@@ -1,7 +1,9 @@
 #include "modules/tlm_top.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 namespace ppconv::arch {
@@ -50,8 +52,26 @@ PPCONV_TLM_CLONES void sample_out(int32_t* out, const int64_t* acc, int n, int s
 
 }  // namespace
 
+namespace {
+
+void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+// The slices of b the worker may run behind the SystemC thread (beyond the M the k-pass needs).
+constexpr int kSlack = 6;
+// Base-plane rows per band of the compositing: small enough for the two threads to share the
+// work of a slice, large enough that taking a band costs little beside compositing it.
+constexpr int kBandRows = 8, kMaxBands = 64;
+
+}  // namespace
+
 TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
-                               const sc_core::sc_time& memory_cycle)
+                               const sc_core::sc_time& memory_cycle, int threads)
     : sc_module(name),
       socket("socket"),
       geo_(g),
@@ -65,26 +85,53 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
       M_(p.cfg.kernel.M),
       off_(p.cfg.kernel.first_tap_offset()),
       ahead_(M_ - 1 + off_) {
+  const bool two = threads == 2 || (threads != 1 && std::thread::hardware_concurrency() >= 2);
   const size_t slot_n = size_t(Ni_) * Nj_;
   pad_ = M_;  // margin of zeros on either side of a row: the i-taps never leave it
   stride_ = size_t(Ni_) + 2 * size_t(pad_);
   slice_.assign(stride_ * size_t(Nj_), 0);
-  acc_.assign(size_t(std::max(Ni_, 1)), 0);
-  sv_.assign(size_t(std::max(Ni_, 1)), 0);
-  ring_.assign(size_t(M_), std::vector<int32_t>(slot_n, 0));
-  ri_.assign(size_t(M_), {});
-  for (auto& v : ri_) v.reserve(size_t(Ni_));
-  rj_.assign(size_t(M_), std::vector<SlotRay>(size_t(Nj_)));
-  dda_.resize(size_t(M_));
-  ktap_b_.assign(size_t(M_), nullptr);
-  ktap_w_.assign(size_t(M_), 0);
   a_.assign(slot_n, 0);
   wi_.assign(size_t(M_) * size_t(Ni_), 0);
   wj_.assign(size_t(M_) * size_t(Nj_), 0);
   const size_t phases = size_t(1) << p.cfg.fmt.phase_bits;
   table_.w.assign(phases * size_t(M_), 0);
   table_.gen_of.assign(phases, 0);
+  band_h_ = std::max(kBandRows, (fz_.base_h + kMaxBands - 1) / kMaxBands);
+  bands_ = std::max(1, (fz_.base_h + band_h_ - 1) / band_h_);
+  next_k_ = std::make_unique<std::atomic<int>[]>(size_t(bands_));
+  busy_ = std::make_unique<std::atomic<bool>[]>(size_t(bands_));
+  for (int n = 0; n < bands_; ++n) {
+    next_k_[size_t(n)].store(0);
+    busy_[size_t(n)].store(false);
+  }
+  // One thread composites right behind the passes; a worker gets room to run behind.
+  R_ = two ? M_ + kSlack : M_;
+  ring_.resize(size_t(R_));
+  for (Slot& sl : ring_) {
+    sl.b.resize(slot_n);
+    sl.ri.reserve(size_t(Ni_));
+    sl.rj.resize(size_t(Nj_));
+    sl.wk.resize(size_t(M_));
+    sl.band_j.resize(size_t(bands_) + 1);
+  }
+  for (Scratch& t : scratch_) {
+    t.acc.assign(size_t(std::max(Ni_, 1)), 0);
+    t.sv.assign(size_t(std::max(Ni_, 1)), 0);
+    t.bk.assign(size_t(M_), nullptr);
+    t.wt.assign(size_t(M_), 0);
+  }
   socket.register_b_transport(this, &TlmConvolution::b_transport);
+  if (two) worker_ = std::thread([this] { worker(); });
+}
+
+TlmConvolution::~TlmConvolution() {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    stop_.store(true);
+  }
+  cv_.notify_one();
+  worker_.join();
 }
 
 const int* TlmConvolution::WeightTable::get(const Kernel& kr, int phase, int phase_bits, double inv_s,
@@ -156,93 +203,200 @@ void TlmConvolution::row(int r, int k, const uint16_t* w) {
   if (k < Nk_ + ahead_) slice_step(k);
   if (k == V - 1) {
     for (int kp = V; kp < Nk_ + ahead_; ++kp) slice_step(kp);  // V = N_k and ahead > 0: the drain's slices
+    composited_before(Nk_);
+    for (Scratch& t : scratch_) samples_ += t.samples;
     frame_done_ = true;
   }
 }
 
 // golden-fixed's loop body (shearwarp_fixed.cpp) for slice kp, in the same integer arithmetic:
 // the sums run tap by tap over a row (a tap outside the volume has weight 0 against a zero
-// margin, i.e. it is skipped, as golden-fixed skips it), then R() and the stage format.
+// margin, i.e. it is skipped, as golden-fixed skips it), then R() and the stage format. The
+// k-pass of slice kp - ahead, now ready, is composited band by band (composite_band) by the
+// worker, or by this thread when the ring has no room for the next slice.
 void TlmConvolution::slice_step(int kp) {
-  const Formats& fm = cfg_.fmt;
+  if (kp < Nk_) {
+    // Slot kp mod R held slice kp - R, last used by the k-pass of kp - R - off.
+    composited_before(kp - R_ - off_ + 1);
+    const int slot = kp % R_;
+    set_up_slice(kp, slot);
+    i_pass();
+    j_pass(slot);
+  }
+  ready_k_.store(std::min(kp - ahead_, Nk_ - 1), std::memory_order_release);
+  if (sleeping_.load()) {
+    std::lock_guard<std::mutex> lk(m_);
+    cv_.notify_one();
+  }
+}
+
+void TlmConvolution::set_up_slice(int kp, int slot) {
   const Kernel& kr = cfg_.kernel;
-  const int M = M_, off = off_, Ni = Ni_, Nj = Nj_, Nk = Nk_;
-  const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
-  const int SB = fm.stage_bits();
-  const bool sat = fm.saturate;
-  const Rounding rnd = fm.rounding;
+  const int M = M_, off = off_, Ni = Ni_, Nj = Nj_;
+  const int W = cfg_.fmt.weight_frac_bits, P = cfg_.fmt.phase_bits, F = cfg_.fmt.dda_frac_bits;
+  Slot& sl = ring_[size_t(slot)];
+  const SliceDDA s = slice_dda(fz_, kr, F, kp);
+  const double inv_sigma = s.inv_sigma();
+  sl.ri.clear();
+  for (int i = 0; i < Ni; ++i) {
+    const SlotRay rx = slot_ray(s, s.T0i, i, P);
+    if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) sl.ri.push_back({i, int(rx.ray)});  // (else: cannot happen)
+    const int* w = table_.get(kr, rx.phase, P, inv_sigma, W);
+    for (int l = 0; l < M; ++l) {
+      const int ii = i + off + l;
+      wi_[size_t(l) * Ni + i] = ii >= 0 && ii < Ni ? w[l] : 0;
+    }
+  }
+  // The rows' rays, and the rows of each band: band n composites the enabled rows whose ray w is
+  // in [n band_h, (n + 1) band_h). Enabled slots serve distinct rays, increasing with j (two
+  // enabled slots j < j' on ray w would have remainders r_j = r_j' + (j' - j) D >= D, so j would
+  // not be enabled: Fig. 7), so the bands' rows are disjoint runs of j; checked all the same.
+  int band = 0;
+  int64_t last_ray = std::numeric_limits<int64_t>::min();
+  sl.band_j[0] = 0;
+  for (int j = 0; j < Nj; ++j) {
+    const SlotRay ry = slot_ray(s, s.T0j, j, P);
+    sl.rj[size_t(j)] = ry;
+    const int* w = table_.get(kr, ry.phase, P, inv_sigma, W);
+    std::copy(w, w + M, &wj_[size_t(j) * M]);
+    if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
+    if (ry.ray <= last_ray)
+      SC_REPORT_ERROR("ppconv/tlm/convolution", "two enabled j-slots of a slice serve the same ray");
+    last_ray = ry.ray;
+    for (const int n = int(ry.ray) / band_h_; band < n;) sl.band_j[size_t(++band)] = j;
+  }
+  while (band < bands_) sl.band_j[size_t(++band)] = Nj;
+  const int* wk = table_.get(kr, k_phase(kr, P), P, inv_sigma, W);
+  std::copy(wk, wk + M, sl.wk.begin());
+}
+
+// i-group: a = R(sum_l w_l v_(i+off+l), W - G)
+void TlmConvolution::i_pass() {
+  const Formats& fm = cfg_.fmt;
+  const int M = M_, Ni = Ni_;
+  int64_t* acc = scratch_[0].acc.data();
+  for (int j = 0; j < Nj_; ++j) {
+    const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off_)];
+    std::fill(acc, acc + Ni, 0);
+    for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
+    stage_out(&a_[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits - fm.guard_bits, fm.rounding, fm.stage_bits(),
+              fm.saturate);
+  }
+}
+
+// j-group: b = R(sum_m w_m a_(j+off+m), W), into the slice's slot
+void TlmConvolution::j_pass(int slot) {
+  const Formats& fm = cfg_.fmt;
+  const int M = M_, off = off_, Ni = Ni_, Nj = Nj_;
+  int64_t* acc = scratch_[0].acc.data();
+  int32_t* b = ring_[size_t(slot)].b.data();
+  for (int j = 0; j < Nj; ++j) {
+    const int* w = &wj_[size_t(j) * M];
+    std::fill(acc, acc + Ni, 0);
+    for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
+      mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
+    stage_out(&b[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits, fm.rounding, fm.stage_bits(), fm.saturate);
+  }
+}
+
+// k-group over slice k's M slices, s = clamp(R(sum_n w_n b_n, W + G), 0, 2^voxel_bits - 1), then
+// the rendering pipelines (classification, compositing), for the rows of one band.
+void TlmConvolution::k_band(int k, int band, int t) {
+  const Formats& fm = cfg_.fmt;
+  const int M = M_, off = off_, Ni = Ni_;
   const int64_t vmax = (int64_t(1) << fm.voxel_bits) - 1;
   const int64_t one_alpha = int64_t(1) << fm.alpha_bits;
-  int64_t* acc = acc_.data();
-  if (kp < Nk) {
-    const int rs = kp % M;
-    const SliceDDA s = slice_dda(fz_, kr, F, kp);
-    dda_[size_t(rs)] = s;
-    const double inv_sigma = s.inv_sigma();
-    auto& ri = ri_[size_t(rs)];
-    auto& rj = rj_[size_t(rs)];
-    ri.clear();
-    for (int i = 0; i < Ni; ++i) {
-      const SlotRay rx = slot_ray(s, s.T0i, i, P);
-      if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) ri.push_back({i, int(rx.ray)});  // (else: cannot happen)
-      const int* w = table_.get(kr, rx.phase, P, inv_sigma, W);
-      for (int l = 0; l < M; ++l) {
-        const int ii = i + off + l;
-        wi_[size_t(l) * Ni + i] = ii >= 0 && ii < Ni ? w[l] : 0;
-      }
-    }
-    for (int j = 0; j < Nj; ++j) {
-      rj[size_t(j)] = slot_ray(s, s.T0j, j, P);
-      const int* w = table_.get(kr, rj[size_t(j)].phase, P, inv_sigma, W);
-      std::copy(w, w + M, &wj_[size_t(j) * M]);
-    }
-    // i-group: a = R(sum_l w_l v_(i+off+l), W - G)
-    for (int j = 0; j < Nj; ++j) {
-      const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off)];
-      std::fill(acc, acc + Ni, 0);
-      for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
-      stage_out(&a_[size_t(j) * Ni], acc, Ni, W - G, rnd, SB, sat);
-    }
-    // j-group: b = R(sum_m w_m a_(j+off+m), W)
-    auto& b = ring_[size_t(rs)];
-    for (int j = 0; j < Nj; ++j) {
-      const int* w = &wj_[size_t(j) * M];
-      std::fill(acc, acc + Ni, 0);
-      for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
-        mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
-      stage_out(&b[size_t(j) * Ni], acc, Ni, W, rnd, SB, sat);
-    }
-  }
-  const int k = kp - ahead_;
-  if (k < 0) return;
-  // k-group over the slice's M slices, then the rendering pipelines (classification, compositing)
-  const int ks = k % M;
-  const int* wk = table_.get(kr, k_phase(kr, P), P, dda_[size_t(ks)].inv_sigma(), W);
-  const int lo = std::max(0, -(k + off)), hi = std::min(M, Nk - (k + off));
-  const int32_t** bk = ktap_b_.data();
-  int64_t* wt = ktap_w_.data();
+  const Slot& sl = ring_[size_t(k % R_)];
+  Scratch& sc = scratch_[t];
+  // the taps inside the volume: b of slices k + off + n
+  const int32_t** bk = sc.bk.data();
+  int64_t* wt = sc.wt.data();
   int taps = 0;
-  for (int n = lo; n < hi; ++n) {
-    bk[taps] = ring_[size_t((k + off + n) % M)].data();
-    wt[taps++] = wk[n];
+  for (int n = std::max(0, -(k + off)); n < std::min(M, Nk_ - (k + off)); ++n) {
+    bk[taps] = ring_[size_t((k + off + n) % R_)].b.data();
+    wt[taps++] = sl.wk[size_t(n)];
   }
-  const auto& rx_all = ri_[size_t(ks)];
-  const auto& ry_all = rj_[size_t(ks)];
-  int32_t* sv = sv_.data();
-  for (int j = 0; j < Nj; ++j) {
-    const SlotRay& ry = ry_all[size_t(j)];
+  int64_t* acc = sc.acc.data();
+  int32_t* sv = sc.sv.data();
+  for (int j = sl.band_j[size_t(band)]; j < sl.band_j[size_t(band) + 1]; ++j) {
+    const SlotRay& ry = sl.rj[size_t(j)];
     if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
     const size_t row0 = size_t(j) * Ni;
     std::fill(acc, acc + Ni, 0);
     for (int n = 0; n < taps; ++n) mac_i32(acc, wt[n], bk[n] + row0, Ni);
-    sample_out(sv, acc, Ni, W + G, rnd, vmax);
+    sample_out(sv, acc, Ni, fm.weight_frac_bits + fm.guard_bits, fm.rounding, vmax);
     const int w = int(ry.ray);
-    samples_ += rx_all.size();
-    for (const Sample& x : rx_all) {
+    sc.samples += sl.ri.size();
+    for (const Sample& x : sl.ri) {
       // A ray whose alpha has saturated at 1.0 takes t = R(0 * alpha, L) = 0: compositing would
       // leave it exactly as it is (format.h step 6), whatever the sample.
       if (comp_.alpha_acc(x.u, w) >= one_alpha) continue;
       comp_.composite(x.u, w, sv[x.i]);
+    }
+  }
+}
+
+bool TlmConvolution::composite_band(int t, int last) {
+  last = std::min(last, ready_k_.load(std::memory_order_acquire));
+  // the band furthest behind first: it holds the oldest slot of the ring
+  int pick = -1, pick_k = last + 1;
+  for (int n = 0; n < bands_; ++n) {
+    const int k = next_k_[size_t(n)].load(std::memory_order_relaxed);
+    if (k < pick_k && !busy_[size_t(n)].load(std::memory_order_relaxed)) {
+      pick = n;
+      pick_k = k;
+    }
+  }
+  if (pick < 0) return false;
+  if (busy_[size_t(pick)].exchange(true, std::memory_order_acquire)) return true;  // taken meanwhile: look again
+  const int k = next_k_[size_t(pick)].load(std::memory_order_relaxed);
+  if (k <= last) {
+    k_band(k, pick, t);
+    next_k_[size_t(pick)].store(k + 1, std::memory_order_release);
+  }
+  busy_[size_t(pick)].store(false, std::memory_order_release);
+  return true;
+}
+
+void TlmConvolution::composited_before(int k) {
+  for (int spin = 0;; ++spin) {
+    bool done = true;
+    for (int n = 0; n < bands_ && done; ++n) done = next_k_[size_t(n)].load(std::memory_order_acquire) >= k;
+    if (done) return;
+    // Composite a band that is behind; when the worker has every such band, wait for it.
+    if (!composite_band(0, k - 1)) {
+      if (spin < 4096)
+        cpu_relax();
+      else
+        std::this_thread::yield();
+    }
+  }
+}
+
+void TlmConvolution::worker() {
+  const auto spin_for = std::chrono::microseconds(500);
+  bool active = false;  // spin first only after work: at the start, sleep until the first slice
+  auto since = std::chrono::steady_clock::now();
+  for (;;) {
+    if (stop_.load()) return;
+    if (composite_band(1, Nk_)) {
+      active = true;
+      since = std::chrono::steady_clock::now();
+      continue;
+    }
+    // Nothing to do: wait for the SystemC thread's next slice.
+    const int seen = ready_k_.load(std::memory_order_acquire);
+    for (int spin = 1; active && ready_k_.load(std::memory_order_acquire) == seen && !stop_.load(); ++spin) {
+      cpu_relax();
+      if (spin % 256 == 0 && std::chrono::steady_clock::now() - since > spin_for) active = false;
+    }
+    if (!active) {
+      std::unique_lock<std::mutex> lk(m_);
+      sleeping_.store(true);
+      cv_.wait(lk, [&] { return stop_.load() || ready_k_.load() != seen; });
+      sleeping_.store(false);
+      active = true;
+      since = std::chrono::steady_clock::now();
     }
   }
 }
@@ -257,7 +411,7 @@ TlmTop::TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOpti
   bank.init(size_t(Np), [&](const char* n, size_t i) { return new TlmBank(n, int(i), geo, memory_cycle, word_bytes); });
   address_generator =
       std::make_unique<TlmAddressGenerator>("address_generator", geo, memory_cycle, quantum, word_bytes);
-  convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle);
+  convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle, opt.threads);
   for (int n = 0; n < Np; ++n) address_generator->bank[size_t(n)]->bind(bank[size_t(n)].socket);
   address_generator->rows.bind(convolution->socket);
   load(p.volume);

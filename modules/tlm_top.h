@@ -10,6 +10,9 @@
 // so that the base plane is bit-exact. (Two shortcuts that change no bit: the weight generator's
 // answers are memoised by phase, and a ray whose alpha has saturated at 1.0 is not composited
 // again, since format.h step 6 adds exactly 0 to it; its samples are still counted.)
+// The arithmetic runs on the host's SystemC thread and, with two cores, one worker thread that
+// composites behind it (a speed-up of the simulation, not part of the model: the worker never
+// calls the SystemC kernel, and the image is the same bit for bit on one thread or two).
 // It consumes the rows at the rate the banks deliver them and annotates, on the frame's last
 // row, the drain of the pipeline: the three groups' latencies A + (M - 1)(1 + period) + 1 (as
 // ConvolutionGroup::latency) and one cycle each for the deskew and the compositor.
@@ -22,7 +25,12 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "golden/composite.h"
@@ -47,19 +55,37 @@ class TlmConvolution : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<TlmConvolution> socket;
 
+  // threads: the host threads of the arithmetic, 1 or 2 (0: 2 when the host has two cores).
   TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
-                 const sc_core::sc_time& memory_cycle);
+                 const sc_core::sc_time& memory_cycle, int threads = 0);
+  ~TlmConvolution() override;
+  TlmConvolution(const TlmConvolution&) = delete;
+  TlmConvolution& operator=(const TlmConvolution&) = delete;
 
   const FixedCompositor& compositor() const { return comp_; }
   uint64_t samples() const { return samples_; }
   uint64_t rows() const { return rows_; }
   uint64_t voxels_in() const { return voxels_in_; }  // real (not padding) voxels deskewed into slices
   bool frame_done() const { return frame_done_; }
+  int threads() const { return worker_.joinable() ? 2 : 1; }
 
  private:
   void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay);
   void row(int r, int k, const uint16_t* w);
-  void slice_step(int kp);  // golden-fixed's loop body for kp: i/j-pass of slice kp, k-pass of kp - ahead
+  // golden-fixed's loop body for kp: the i- and j-passes of slice kp, after which the k-pass of
+  // slice kp - ahead has its M slices of b
+  void slice_step(int kp);
+  void set_up_slice(int kp, int slot);  // the DDA, the weights and the slots' rays of slice kp
+  void i_pass();
+  void j_pass(int slot);
+  // The k-pass and compositing of slice k in base-plane band `band`, on host thread t.
+  void k_band(int k, int band, int t);
+  // Composites the next slice of a free band whose next slice is <= last (and ready), on host
+  // thread t; false when there is none.
+  bool composite_band(int t, int last);
+  // Until every band has composited slices < k (the SystemC thread lends a hand meanwhile).
+  void composited_before(int k);
+  void worker();
 
   const Geometry& geo_;
   const Factorization& fz_;
@@ -70,21 +96,9 @@ class TlmConvolution : public sc_core::sc_module {
   std::vector<uint16_t> slice_;  // the slice being read, real (i, j), j-major, rows of stride_
   int pad_ = 0;
   size_t stride_ = 0;
-  std::vector<std::vector<int32_t>> ring_;     // b of the last M slices (stage_bits() <= 30)
-  // The enabled i-slots of a slice whose ray lies on the base plane: the samples of each row.
-  struct Sample {
-    int i, u;
-  };
-  std::vector<std::vector<Sample>> ri_;  // per ring slot
-  std::vector<std::vector<SlotRay>> rj_;  // per ring slot
-  std::vector<SliceDDA> dda_;
   std::vector<int32_t> a_;
-  std::vector<int> wi_;                 // [l][i]: tap l of slot i, 0 for a tap outside the volume
-  std::vector<int> wj_;                 // [j][m]
-  std::vector<int64_t> acc_;            // a row of sums
-  std::vector<int32_t> sv_;             // a row of the k-pass's samples
-  std::vector<const int32_t*> ktap_b_;  // the k-group's taps: b of the slices in range, weights
-  std::vector<int64_t> ktap_w_;
+  std::vector<int> wi_;  // [l][i]: tap l of slot i, 0 for a tap outside the volume
+  std::vector<int> wj_;  // [j][m]
   // The weight generator's answers for the current inv_sigma, by phase (fixed_weights is a
   // function of the phase and inv_sigma only: a memo, exact).
   struct WeightTable {
@@ -94,12 +108,53 @@ class TlmConvolution : public sc_core::sc_module {
     double inv_sigma = -1;
     const int* get(const Kernel& kr, int phase, int phase_bits, double inv_sigma, int weight_frac_bits);
   } table_;
+
+  // The ring of the last R >= M slices: their b (stage_bits() <= 30) and what their k-pass and
+  // compositing need. Slice k is in slot k mod R.
+  struct Sample {  // an enabled i-slot whose ray u lies on the base plane
+    int i, u;
+  };
+  struct Slot {
+    std::vector<int32_t> b;
+    std::vector<Sample> ri;   // the samples of each of the slice's rows
+    std::vector<SlotRay> rj;  // by j
+    std::vector<int> wk;      // the k-group's weights of the slice (M)
+    std::vector<int> band_j;  // band n holds rows j in [band_j[n], band_j[n + 1])
+  };
+  int R_ = 1;
+  std::vector<Slot> ring_;
+
+  // The k-pass and compositing run by bands of base-plane rows (w), each band slice after slice,
+  // on whichever host thread is free: the SystemC thread (t = 0) and, with two threads, a worker
+  // (t = 1) that runs behind it while the ring has room. A band is composited by one thread at
+  // a time and in slice order, so every ray sees its samples front to back and the image does
+  // not depend on which thread did what. The bands of a slice are disjoint sets of rows j, since
+  // enabled slots serve distinct rays (checked in set_up_slice).
+  int bands_ = 1, band_h_ = 1;
+  std::unique_ptr<std::atomic<int>[]> next_k_;  // by band: the next slice to composite
+  std::unique_ptr<std::atomic<bool>[]> busy_;   // by band: a thread is compositing it
+  std::atomic<int> ready_k_{-1};  // the last slice whose k-pass has its M slices of b
+  struct Scratch {  // each host thread's rows of sums and samples, k-taps, and its sample count
+    std::vector<int64_t> acc;
+    std::vector<int32_t> sv;
+    std::vector<const int32_t*> bk;  // the k-group's taps: b of the slices in range, weights
+    std::vector<int64_t> wt;
+    uint64_t samples = 0;
+  };
+  Scratch scratch_[2];
+  // The worker spins a while after its last band, then sleeps until the next slice or the end.
+  std::atomic<bool> stop_{false}, sleeping_{false};
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::thread worker_;
+
   uint64_t samples_ = 0, rows_ = 0, voxels_in_ = 0;
   bool frame_done_ = false;
 };
 
 struct TlmTopOptions {
   double quantum_cycles = 0;  // global quantum in T_m; 0: one slice (V^2/N_p)
+  int threads = 0;            // host threads of the convolution block's arithmetic: 1, 2, 0 = as many cores (<= 2)
 };
 
 class TlmTop : public sc_core::sc_module {

@@ -14,6 +14,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   arch::TlmTopOptions to;
   to.quantum_cycles = opt.quantum_cycles;
+  to.threads = opt.threads;
   arch::TlmTop top("tlm_top", p, to);
   for (const auto& k : opt.pokes) top.poke(k.bank, k.index, k.value);
   const auto t1 = std::chrono::steady_clock::now();
@@ -34,6 +35,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   r.samples = cv.samples();
   r.memory_cycle_ns = p.cfg.memory_cycle_ns;
   r.quantum_ns = top.quantum.to_seconds() * 1e9;
+  r.threads = cv.threads();
   r.cycles_estimate = std::lround(ag.frame_end() / top.memory_cycle);
   r.reads = ag.read_cycles();
   r.preamble = ag.preamble_cycles();
@@ -80,6 +82,7 @@ void register_tlm_level() {
         {"words_read", t.words_read},
         {"quantum_ns", t.quantum_ns},
         {"syncs", t.syncs},
+        {"host_threads", t.threads},
         {"elaboration_s", t.elaborate_s},
         {"simulation_s", t.simulate_s},
         {"cycle_estimate", t.cycles_estimate},

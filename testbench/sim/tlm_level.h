@@ -16,6 +16,9 @@ namespace ppconv {
 
 struct TlmOptions {
   double quantum_cycles = 0;  // global quantum in T_m; 0: one slice (V^2/N_p cycles)
+  // Host threads of the convolution block's arithmetic (the SystemC thread and a worker): 1 or
+  // 2; 0: 2 when the host has two cores. The image and every count are the same either way.
+  int threads = 0;
   // Fault injection through a bank target's debug transport, after the host's load (the test
   // that the data really come from the banks).
   struct Poke {
@@ -44,6 +47,7 @@ struct TlmResult {
   uint64_t bank_words = 0;    // V^3/N_p per bank
   uint64_t loaded_bytes = 0;  // the host's load over the debug ports
   double quantum_ns = 0;
+  int threads = 1;  // host threads the convolution block used
   double memory_cycle_ns = 0;
   bool frame_done = false;
   std::string failure;  // a TLM error response or an unfinished frame

@@ -6,8 +6,10 @@
 // once per process.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <functional>
 #include <iostream>
+#include <thread>
 
 #include "golden/shearwarp.h"
 #include "modules/tlm_initiator.h"
@@ -198,6 +200,57 @@ TEST(TlmCycleEstimate, IndependentOfTheGlobalQuantum) {
     EXPECT_EQ(j["max_abs"].get<double>(), 0.0) << "quantum " << q;
     if (ref.is_null()) ref = j;
     EXPECT_EQ(j["estimate"], ref["estimate"]) << "quantum " << q;
+  }
+}
+
+// ------------------------------------------------------------------------ host threads
+
+// The convolution block's arithmetic on one host thread or two (the SystemC thread and a worker
+// compositing behind it): the same base-plane bits, samples and estimate, run after run.
+TEST(TlmHostThreads, OneOrTwoThreadsGiveTheSameBits) {
+  const std::vector<std::vector<std::string>> scenes = {
+      {"volume.name=blobs", "volume.size=32", "view.projection=perspective", "view.yaw=17", "view.pitch=-9",
+       "view.distance=3", "kernel.name=aa-tent"},
+      with(kBlobs, {"view.yaw=160", "view.pitch=10", "kernel.name=lagrange3"}),
+      {"volume.name=blobs", "volume.size=16", "hardware.pipelines=8", "kernel.name=nearest"},
+      {"volume.size=64"},
+  };
+  for (const auto& sets : scenes) {
+    std::vector<json> runs;
+    for (int threads : {1, 2, 2, 2}) {
+      TlmOptions o;
+      o.threads = threads;
+      runs.push_back(in_child([&] {
+        const Prepared p = prepare(load_scene("builtin:sphere256", sets));
+        const TlmResult t = run_tlm_level(p, o);
+        const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+        // every pixel's bits
+        uint64_t h = 1469598103934665603ull;
+        for (const auto& px : t.baseplane.px)
+          for (float f : px) {
+            uint32_t u;
+            std::memcpy(&u, &f, 4);
+            h = (h ^ u) * 1099511628211ull;
+          }
+        return json{{"threads", t.threads},
+                    {"hash", h},
+                    {"samples", t.samples},
+                    {"estimate", t.cycles_estimate},
+                    {"failure", t.failure},
+                    {"max_abs", compare_images(t.baseplane, gold.baseplane).max_abs}};
+      }));
+    }
+    EXPECT_EQ(runs[0]["threads"], 1) << json(sets).dump();
+    for (const json& r : runs) {
+      EXPECT_EQ(r["failure"], "") << json(sets).dump();
+      EXPECT_EQ(r["max_abs"].get<double>(), 0.0) << json(sets).dump() << " " << r["threads"] << " threads";
+      EXPECT_EQ(r["hash"], runs[0]["hash"]) << json(sets).dump() << " " << r["threads"] << " threads";
+      EXPECT_EQ(r["samples"], runs[0]["samples"]) << json(sets).dump();
+      EXPECT_EQ(r["estimate"], runs[0]["estimate"]) << json(sets).dump();
+    }
+    if (std::thread::hardware_concurrency() >= 2) {
+      EXPECT_EQ(runs[1]["threads"], 2);
+    }
   }
 }
 
