@@ -21,33 +21,35 @@ void RowAddress::row(int r, int k) {
   rot_ = g_.rot(r, k);
 }
 
-void RowAddress::indices(int n, int64_t* index) const {
-  const int V = g_.V, Np = g_.Np, Q = g_.cycles_per_row;
+bool RowAddress::indices(int n, int64_t* index) const {
+  const int V = g_.V, Np = g_.Np, Q = g_.cycles_per_row, d = g_.d;
   // Beat b: virtual vi = (b N_p + p - rot) mod V, real ri (= vi, or V - 1 - vi), skew index
-  // s = (ri + rj + zk) mod V of bank n, word s / N_p. Along the row vi steps by N_p, so s steps
-  // by +-N_p and s / N_p by +-1, both modulo the row: no division per beat.
+  // s = (ri + rj + zk) mod V of bank n, word q = s / N_p. Along the row ri steps by d N_p and q
+  // by d, both modulo the row (N_p divides V), so the index q + base + ci ri is linear in b with
+  // step d (1 + ci N_p) but for two wraps: q's (by -d Q) and ri's (by -d ci V).
   int vi = pipe_of_[size_t(n)] - rot_;
   if (vi < 0) vi += V;
-  int ri = g_.d > 0 ? vi : V - 1 - vi;
+  const int ri = d > 0 ? vi : V - 1 - vi;
   int s = ri + c_;  // < 3V
   while (s >= V) s -= V;
-  int q = s / Np;
-  const long base = base_, ci = ci_;
-  if (g_.d > 0) {
-    for (int b = 0; b < Q; ++b) {
-      index[b] = q + base + ci * ri;
-      ri += Np;
-      if (ri >= V) ri -= V;
-      if (++q == Q) q = 0;
-    }
-  } else {
-    for (int b = 0; b < Q; ++b) {
-      index[b] = q + base + ci * ri;
-      ri -= Np;
-      if (ri < 0) ri += V;
-      if (--q < 0) q = Q - 1;
-    }
-  }
+  const int q = s / Np;
+  const long ci = ci_;
+  const int64_t step = d * (1 + ci * Np);
+  // first beats past each wrap
+  const int bq = d > 0 ? Q - q : q + 1;
+  const int br = d > 0 ? (V - ri + Np - 1) / Np : ri / Np + 1;
+  const int64_t jq = -int64_t(d) * Q, jr = -int64_t(d) * ci * V;
+  const int b1 = std::min(std::min(bq, br), Q), b2 = std::min(std::max(bq, br), Q);
+  int64_t v = q + base_ + ci * ri;
+  for (int b = 0; b < b1; ++b) index[b] = v + b * step;
+  v += b1 == bq ? jq : 0;
+  v += b1 == br ? jr : 0;
+  for (int b = b1; b < b2; ++b) index[b] = v + b * step;
+  v += b2 == bq && b1 != bq ? jq : 0;
+  v += b2 == br && b1 != br ? jr : 0;
+  for (int b = b2; b < Q; ++b) index[b] = v + b * step;
+  // consecutive words: step 1 and no wrap inside the row
+  return Q == 1 || (step == 1 && (bq >= Q || jq == 0) && (br >= Q || jr == 0));
 }
 
 void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index) {
@@ -127,6 +129,7 @@ void TlmAddressGenerator::run() {
   const sc_core::sc_time access = tm_ * double(TlmBank::kAccessLatency);
 
   RowAddress address(g);
+  sc_core::sc_time reading = sc_core::SC_ZERO_TIME;  // the banks' annotations: whole T_m each
   for (int k = 0; k < V; ++k)
     for (int r = 0; r < V; ++r) {
       address.row(r, k);
@@ -135,10 +138,7 @@ void TlmAddressGenerator::run() {
       for (int n = 0; n < Np; ++n) {
         auto& t = rd[size_t(n)];
         int64_t* ix = index[size_t(n)].data();
-        address.indices(n, ix);
-        bool contiguous = true;
-        for (int b = 1; b < beats && contiguous; ++b) contiguous = ix[b] == ix[0] + b;
-        if (contiguous) {
+        if (address.indices(n, ix)) {
           t.clear_extension(&gather[size_t(n)]);
         } else {
           t.set_extension(&gather[size_t(n)]);
@@ -152,7 +152,7 @@ void TlmAddressGenerator::run() {
         check_response(t, "READ", k, r, n);
         done = std::max(done, d);
       }
-      read_cycles_ += std::lround((done - issue) / tm_);
+      reading += done - issue;
       // The pipelines' view of the row: word m = g N_p + p from the bank of virtual pipeline p.
       for (int n = 0; n < Np; ++n) {
         const unsigned char* src = data[size_t(n)].data();
@@ -176,6 +176,7 @@ void TlmAddressGenerator::run() {
         ++syncs_;
       }
     }
+  read_cycles_ = std::lround(reading / tm_);
   // The drain: wait until the last sample has been composited.
   qk.set(end - sc_core::sc_time_stamp());
   qk.sync();

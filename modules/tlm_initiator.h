@@ -36,13 +36,13 @@ namespace ppconv::arch {
 
 // The bank indices of row (r, k) for physical bank n, beat g = 0 .. V/N_p - 1: equation 11 of the
 // storage coordinates of virtual voxel ((g N_p + p - rot(r, k)) mod V, r, k), computed
-// incrementally (the same value as Geometry::index_of(Geometry::storage(...))). row() once per
-// row, then indices() for each bank.
+// as runs of a linear function of g (the same value as Geometry::index_of(Geometry::storage(...))).
+// row() once per row, then indices() for each bank: true when the indices are consecutive.
 class RowAddress {
  public:
   explicit RowAddress(const Geometry& g);
   void row(int r, int k);
-  void indices(int n, int64_t* index) const;
+  bool indices(int n, int64_t* index) const;
 
  private:
   const Geometry& g_;
