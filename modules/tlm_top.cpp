@@ -183,17 +183,16 @@ void TlmConvolution::row(int r, int k, const uint16_t* w) {
       uint16_t* dst = &slice_[size_t(j) * stride_ + size_t(pad_)];
       const int rot = g.rot(r, k);
       if (g.d > 0) {
-        int m = rot;
-        for (int i = 0; i < Ni_; ++i) {
-          dst[i] = w[m];
-          if (++m == V) m = 0;
-        }
+        // i = 0 .. from m = rot up, wrapping at V
+        const int first = std::min(Ni_, V - rot);
+        std::copy(w + rot, w + rot + first, dst);
+        std::copy(w, w + (Ni_ - first), dst + first);
       } else {
-        int m = mod(long(V) - 1 + rot, V);
-        for (int i = 0; i < Ni_; ++i) {
-          dst[i] = w[m];
-          if (--m < 0) m = V - 1;
-        }
+        // i = 0 .. from m = rot - 1 (mod V) down, wrapping at 0
+        const int m0 = rot == 0 ? V - 1 : rot - 1;
+        const int first = std::min(Ni_, m0 + 1);
+        std::reverse_copy(w + (m0 + 1 - first), w + m0 + 1, dst);
+        std::reverse_copy(w + (V - (Ni_ - first)), w + V, dst + first);
       }
       voxels_in_ += uint64_t(Ni_);
     }
