@@ -120,6 +120,20 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
     t.bk.assign(size_t(M_), nullptr);
     t.wt.assign(size_t(M_), 0);
   }
+  // The samples that composite to nothing: those whose t = R((2^A - Acc_a) alpha, L) (format.h
+  // step 6) is 0 on an empty ray (Acc_a = 0). t grows with 2^A - Acc_a, which is at most 2^A,
+  // so their t is 0 on every ray, and Acc_c gains R(0 c, A + L - C) = 0: found by compositing
+  // each classification index into an empty ray of a probe.
+  const Formats& fm = p.cfg.fmt;
+  lut_shift_ = fm.voxel_bits - fm.lut_index();
+  const int lut_n = 1 << fm.lut_index();
+  FixedCompositor probe(fm, p.scene.transfer, lut_n, 1);
+  no_op_.assign(size_t(lut_n), 0);
+  for (int n = 0; n < lut_n; ++n) {
+    probe.composite(n, 0, n << lut_shift_);
+    const auto& c = probe.color_acc(n, 0);
+    no_op_[size_t(n)] = probe.alpha_acc(n, 0) == 0 && c[0] == 0 && c[1] == 0 && c[2] == 0;
+  }
   socket.register_b_transport(this, &TlmConvolution::b_transport);
   if (two) worker_ = std::thread([this] { worker(); });
 }
@@ -326,11 +340,15 @@ void TlmConvolution::k_band(int k, int band, int t) {
     sample_out(sv, acc, Ni, fm.weight_frac_bits + fm.guard_bits, fm.rounding, vmax);
     const int w = int(ry.ray);
     sc.samples += sl.ri.size();
+    const uint8_t* no_op = no_op_.data();
+    const int lut_shift = lut_shift_;
     for (const Sample& x : sl.ri) {
+      const int32_t sample = sv[x.i];
+      if (no_op[sample >> lut_shift]) continue;
       // A ray whose alpha has saturated at 1.0 takes t = R(0 * alpha, L) = 0: compositing would
       // leave it exactly as it is (format.h step 6), whatever the sample.
       if (comp_.alpha_acc(x.u, w) >= one_alpha) continue;
-      comp_.composite(x.u, w, sv[x.i]);
+      comp_.composite(x.u, w, sample);
     }
   }
 }

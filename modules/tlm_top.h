@@ -7,9 +7,11 @@
 // a slice is complete runs the i- and j-passes of that slice and the k-pass of the slice whose M
 // slices are now in, then composites its samples: the arithmetic of golden-fixed (format.h) with
 // its own helpers (slice_dda, slot_ray, fixed_weights, round_shift, fit_signed, FixedCompositor),
-// so that the base plane is bit-exact. (Two shortcuts that change no bit: the weight generator's
-// answers are memoised by phase, and a ray whose alpha has saturated at 1.0 is not composited
-// again, since format.h step 6 adds exactly 0 to it; its samples are still counted.)
+// so that the base plane is bit-exact. (Three shortcuts that change no bit: the weight
+// generator's answers are memoised by phase; a ray whose alpha has saturated at 1.0 is not
+// composited again, since format.h step 6 adds exactly 0 to it; and neither is a sample whose
+// classified opacity adds nothing even to an empty ray, since it then adds exactly 0 to any ray.
+// Their samples are still counted.)
 // The arithmetic runs on the host's SystemC thread and, with two cores, one worker thread that
 // composites behind it (a speed-up of the simulation, not part of the model: the worker never
 // calls the SystemC kernel, and the image is the same bit for bit on one thread or two).
@@ -123,6 +125,9 @@ class TlmConvolution : public sc_core::sc_module {
   };
   int R_ = 1;
   std::vector<Slot> ring_;
+  // By classification index (s >> lut_shift_): compositing the sample leaves every ray as it is.
+  std::vector<uint8_t> no_op_;
+  int lut_shift_ = 0;
 
   // The k-pass and compositing run by bands of base-plane rows (w), each band slice after slice,
   // on whichever host thread is free: the SystemC thread (t = 0) and, with two threads, a worker
