@@ -22,7 +22,9 @@ long tlm_latency(const Geometry& g) { return g.preamble_cycles() + TlmBank::kAcc
 namespace {
 
 // The row kernels of the passes. On x86-64 with GCC they are also compiled for AVX2 and picked
-// at load time (the integer results are the same: only the instructions differ).
+// at load time (the integer results are the same: only the instructions differ). Each comes with
+// 64-bit sums (the general case) and 32-bit ones, for a pass whose sums and rounding constant
+// provably stay below 2^31 (fits_32 below): the same integers, twice the lanes.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PPCONV_TLM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -33,10 +35,17 @@ namespace {
 PPCONV_TLM_CLONES void mac_u16(int64_t* acc, const int* w, const uint16_t* v, int n) {
   for (int i = 0; i < n; ++i) acc[i] += int64_t(w[i]) * v[i];
 }
+PPCONV_TLM_CLONES void mac_u16(int32_t* acc, const int* w, const uint16_t* v, int n) {
+  for (int i = 0; i < n; ++i) acc[i] += w[i] * int32_t(v[i]);
+}
 
 // acc[i] += w * a[i] (the j- and k-groups: one weight per row)
 PPCONV_TLM_CLONES void mac_i32(int64_t* acc, int64_t w, const int32_t* a, int n) {
   for (int i = 0; i < n; ++i) acc[i] += w * a[i];
+}
+PPCONV_TLM_CLONES void mac_i32(int32_t* acc, int64_t w, const int32_t* a, int n) {
+  const int32_t w32 = int32_t(w);
+  for (int i = 0; i < n; ++i) acc[i] += w32 * a[i];
 }
 
 // out[i] = fit_signed(R(acc[i], shift), bits): a stage's output format (format.h step 4)
@@ -44,10 +53,39 @@ PPCONV_TLM_CLONES void stage_out(int32_t* out, const int64_t* acc, int n, int sh
                                  bool saturate) {
   for (int i = 0; i < n; ++i) out[i] = int32_t(fit_signed(round_shift(acc[i], shift, r), bits, saturate));
 }
+// The same in 32 bits (shift >= 1, bits <= 31): R is (x + half) >> shift, and fit_signed clamps
+// or keeps the low `bits` bits sign-extended.
+PPCONV_TLM_CLONES void stage_out(int32_t* out, const int32_t* acc, int n, int shift, Rounding r, int bits,
+                                 bool saturate) {
+  const int32_t half = r == Rounding::nearest ? int32_t(1) << (shift - 1) : 0;
+  const int32_t hi = int32_t((uint32_t(1) << (bits - 1)) - 1), lo = -hi - 1;
+  if (saturate) {
+    for (int i = 0; i < n; ++i) out[i] = std::clamp((acc[i] + half) >> shift, lo, hi);
+  } else {
+    const int up = 32 - bits;
+    for (int i = 0; i < n; ++i) out[i] = int32_t(uint32_t((acc[i] + half) >> shift) << up) >> up;
+  }
+}
 
 // out[i] = clamp(R(acc[i], shift), 0, vmax): the k-pass's scalar (format.h step 4)
 PPCONV_TLM_CLONES void sample_out(int32_t* out, const int64_t* acc, int n, int shift, Rounding r, int64_t vmax) {
   for (int i = 0; i < n; ++i) out[i] = int32_t(std::clamp<int64_t>(round_shift(acc[i], shift, r), 0, vmax));
+}
+PPCONV_TLM_CLONES void sample_out(int32_t* out, const int32_t* acc, int n, int shift, Rounding r, int64_t vmax) {
+  const int32_t half = r == Rounding::nearest ? int32_t(1) << (shift - 1) : 0, top = int32_t(vmax);
+  for (int i = 0; i < n; ++i) out[i] = std::clamp((acc[i] + half) >> shift, 0, top);
+}
+
+// Whether a pass's sums fit 32 bits: |sum| <= (sum of |w|) * max |input|, plus R's constant.
+bool fits_32(int64_t weight_abs_sum, int64_t max_abs_input, int shift, int bits) {
+  if (shift < 1 || bits > 31) return false;
+  return weight_abs_sum * max_abs_input + (int64_t(1) << (shift - 1)) < (int64_t(1) << 31);
+}
+
+int64_t abs_sum(const int* w, int n) {
+  int64_t s = 0;
+  for (int l = 0; l < n; ++l) s += std::abs(int64_t(w[l]));
+  return s;
 }
 
 }  // namespace
@@ -116,6 +154,7 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   }
   for (Scratch& t : scratch_) {
     t.acc.assign(size_t(std::max(Ni_, 1)), 0);
+    t.acc32.assign(size_t(std::max(Ni_, 1)), 0);
     t.sv.assign(size_t(std::max(Ni_, 1)), 0);
     t.bk.assign(size_t(M_), nullptr);
     t.wt.assign(size_t(M_), 0);
@@ -250,16 +289,24 @@ void TlmConvolution::set_up_slice(int kp, int slot) {
   Slot& sl = ring_[size_t(slot)];
   const SliceDDA s = slice_dda(fz_, kr, F, kp);
   const double inv_sigma = s.inv_sigma();
+  const Formats& fm = cfg_.fmt;
+  const int SB = fm.stage_bits();
+  const int64_t b_max = int64_t(1) << (SB - 1);  // |a|, |b| <= 2^(SB - 1)
+  int64_t wi_max = 0, wj_max = 0;                // the largest sums of |w| of a slot
   sl.ri.clear();
   for (int i = 0; i < Ni; ++i) {
     const SlotRay rx = slot_ray(s, s.T0i, i, P);
     if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) sl.ri.push_back({i, int(rx.ray)});  // (else: cannot happen)
     const int* w = table_.get(kr, rx.phase, P, inv_sigma, W);
+    int64_t sum = 0;
     for (int l = 0; l < M; ++l) {
       const int ii = i + off + l;
       wi_[size_t(l) * Ni + i] = ii >= 0 && ii < Ni ? w[l] : 0;
+      sum += std::abs(int64_t(wi_[size_t(l) * Ni + i]));
     }
+    wi_max = std::max(wi_max, sum);
   }
+  i_32_ = fits_32(wi_max, (int64_t(1) << fm.voxel_bits) - 1, W - fm.guard_bits, SB);
   // The rows' rays, and the rows of each band: band n composites the enabled rows whose ray w is
   // in [n band_h, (n + 1) band_h). Enabled slots serve distinct rays, increasing with j (two
   // enabled slots j < j' on ray w would have remainders r_j = r_j' + (j' - j) D >= D, so j would
@@ -272,6 +319,7 @@ void TlmConvolution::set_up_slice(int kp, int slot) {
     sl.rj[size_t(j)] = ry;
     const int* w = table_.get(kr, ry.phase, P, inv_sigma, W);
     std::copy(w, w + M, &wj_[size_t(j) * M]);
+    wj_max = std::max(wj_max, abs_sum(w, M));
     if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
     if (ry.ray <= last_ray)
       SC_REPORT_ERROR("ppconv/tlm/convolution", "two enabled j-slots of a slice serve the same ray");
@@ -279,37 +327,49 @@ void TlmConvolution::set_up_slice(int kp, int slot) {
     for (const int n = int(ry.ray) / band_h_; band < n;) sl.band_j[size_t(++band)] = j;
   }
   while (band < bands_) sl.band_j[size_t(++band)] = Nj;
+  j_32_ = fits_32(wj_max, b_max, W, SB);
   const int* wk = table_.get(kr, k_phase(kr, P), P, inv_sigma, W);
   std::copy(wk, wk + M, sl.wk.begin());
+  sl.k_32 = fits_32(abs_sum(wk, M), b_max, W + fm.guard_bits, 31);
 }
 
 // i-group: a = R(sum_l w_l v_(i+off+l), W - G)
 void TlmConvolution::i_pass() {
   const Formats& fm = cfg_.fmt;
   const int M = M_, Ni = Ni_;
-  int64_t* acc = scratch_[0].acc.data();
-  for (int j = 0; j < Nj_; ++j) {
-    const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off_)];
-    std::fill(acc, acc + Ni, 0);
-    for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
-    stage_out(&a_[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits - fm.guard_bits, fm.rounding, fm.stage_bits(),
-              fm.saturate);
-  }
+  auto rows = [&](auto* acc) {
+    for (int j = 0; j < Nj_; ++j) {
+      const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off_)];
+      std::fill(acc, acc + Ni, 0);
+      for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
+      stage_out(&a_[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits - fm.guard_bits, fm.rounding, fm.stage_bits(),
+                fm.saturate);
+    }
+  };
+  if (i_32_)
+    rows(scratch_[0].acc32.data());
+  else
+    rows(scratch_[0].acc.data());
 }
 
 // j-group: b = R(sum_m w_m a_(j+off+m), W), into the slice's slot
 void TlmConvolution::j_pass(int slot) {
   const Formats& fm = cfg_.fmt;
   const int M = M_, off = off_, Ni = Ni_, Nj = Nj_;
-  int64_t* acc = scratch_[0].acc.data();
   int32_t* b = ring_[size_t(slot)].b.data();
-  for (int j = 0; j < Nj; ++j) {
-    const int* w = &wj_[size_t(j) * M];
-    std::fill(acc, acc + Ni, 0);
-    for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
-      mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
-    stage_out(&b[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits, fm.rounding, fm.stage_bits(), fm.saturate);
-  }
+  auto rows = [&](auto* acc) {
+    for (int j = 0; j < Nj; ++j) {
+      const int* w = &wj_[size_t(j) * M];
+      std::fill(acc, acc + Ni, 0);
+      for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
+        mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
+      stage_out(&b[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits, fm.rounding, fm.stage_bits(), fm.saturate);
+    }
+  };
+  if (j_32_)
+    rows(scratch_[0].acc32.data());
+  else
+    rows(scratch_[0].acc.data());
 }
 
 // k-group over slice k's M slices, s = clamp(R(sum_n w_n b_n, W + G), 0, 2^voxel_bits - 1), then
@@ -329,15 +389,20 @@ void TlmConvolution::k_band(int k, int band, int t) {
     bk[taps] = ring_[size_t((k + off + n) % R_)].b.data();
     wt[taps++] = sl.wk[size_t(n)];
   }
-  int64_t* acc = sc.acc.data();
   int32_t* sv = sc.sv.data();
-  for (int j = sl.band_j[size_t(band)]; j < sl.band_j[size_t(band) + 1]; ++j) {
-    const SlotRay& ry = sl.rj[size_t(j)];
-    if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
-    const size_t row0 = size_t(j) * Ni;
+  // sv = the samples of row j
+  auto samples = [&](auto* acc, size_t row0) {
     std::fill(acc, acc + Ni, 0);
     for (int n = 0; n < taps; ++n) mac_i32(acc, wt[n], bk[n] + row0, Ni);
     sample_out(sv, acc, Ni, fm.weight_frac_bits + fm.guard_bits, fm.rounding, vmax);
+  };
+  for (int j = sl.band_j[size_t(band)]; j < sl.band_j[size_t(band) + 1]; ++j) {
+    const SlotRay& ry = sl.rj[size_t(j)];
+    if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
+    if (sl.k_32)
+      samples(sc.acc32.data(), size_t(j) * Ni);
+    else
+      samples(sc.acc.data(), size_t(j) * Ni);
     const int w = int(ry.ray);
     sc.samples += sl.ri.size();
     const uint8_t* no_op = no_op_.data();

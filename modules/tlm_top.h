@@ -101,6 +101,7 @@ class TlmConvolution : public sc_core::sc_module {
   std::vector<int32_t> a_;
   std::vector<int> wi_;  // [l][i]: tap l of slot i, 0 for a tap outside the volume
   std::vector<int> wj_;  // [j][m]
+  bool i_32_ = false, j_32_ = false;  // the slice's i- and j-pass sums fit 32 bits
   // The weight generator's answers for the current inv_sigma, by phase (fixed_weights is a
   // function of the phase and inv_sigma only: a memo, exact).
   struct WeightTable {
@@ -122,6 +123,7 @@ class TlmConvolution : public sc_core::sc_module {
     std::vector<SlotRay> rj;  // by j
     std::vector<int> wk;      // the k-group's weights of the slice (M)
     std::vector<int> band_j;  // band n holds rows j in [band_j[n], band_j[n + 1])
+    bool k_32 = false;        // the k-pass's sums fit 32 bits
   };
   int R_ = 1;
   std::vector<Slot> ring_;
@@ -141,7 +143,7 @@ class TlmConvolution : public sc_core::sc_module {
   std::atomic<int> ready_k_{-1};  // the last slice whose k-pass has its M slices of b
   struct Scratch {  // each host thread's rows of sums and samples, k-taps, and its sample count
     std::vector<int64_t> acc;
-    std::vector<int32_t> sv;
+    std::vector<int32_t> acc32, sv;
     std::vector<const int32_t*> bk;  // the k-group's taps: b of the slices in range, weights
     std::vector<int64_t> wt;
     uint64_t samples = 0;
