@@ -157,6 +157,19 @@ TEST(TlmBitExact, SixteenBitVoxels) {
                        sixteen_bits);
   expect_tlm_bit_exact("builtin:sphere256", with(kBlobs, {"view.yaw=10", "view.pitch=70"}), sixteen_bits);
 }
+// The formats change the passes' arithmetic (32-bit sums where the weights bound them, 64-bit
+// otherwise) and the compositor's shortcuts: every one bit-exact.
+TEST(TlmBitExact, NarrowWideTruncatingAndWrappingFormats) {
+  for (const std::vector<std::string>& fmt :
+       {std::vector<std::string>{"format.weight_frac_bits=8", "format.phase_bits=6", "format.guard_bits=2"},
+        {"format.weight_frac_bits=14", "format.phase_bits=12", "format.guard_bits=6"},
+        {"format.rounding=truncate", "format.lut_bits=8", "format.alpha_bits=12", "format.color_bits=10"},
+        {"format.saturation=wrap"}}) {
+    expect_tlm_bit_exact("builtin:sphere256", with(with(kBlobs, {"view.yaw=160", "kernel.name=lagrange3"}), fmt));
+    expect_tlm_bit_exact("builtin:sphere256", with(with(kBlobs, {"view.yaw=30", "kernel.name=box"}), fmt),
+                         sixteen_bits);
+  }
+}
 TEST(TlmBitExact, Fig11dEngine256Lagrange3) { expect_tlm_bit_exact("builtin:fig11d", {}); }
 TEST(TlmBitExact, BrainsmallNonCubic) { expect_tlm_bit_exact("builtin:brainsmall", {}); }
 
