@@ -1,9 +1,51 @@
 #include "modules/tlm_bank.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <new>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace ppconv::arch {
+
+HostBytes::HostBytes(size_t bytes) : n_(bytes) {
+  if (bytes == 0) return;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t kHuge = size_t(2) << 20;
+  if (bytes >= kHuge / 2) {
+    // anonymous memory is zero; map a huge page more than needed, keep a 2 MB aligned span
+    const size_t span = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* m = mmap(nullptr, span + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m != MAP_FAILED) {
+      const uintptr_t start = (reinterpret_cast<uintptr_t>(m) + kHuge - 1) / kHuge * kHuge;
+      const size_t head = start - reinterpret_cast<uintptr_t>(m), tail = kHuge - head;
+      if (head) munmap(m, head);
+      if (tail) munmap(reinterpret_cast<void*>(start + span), tail);
+      base_ = reinterpret_cast<void*>(start);
+      mapped_ = span;
+      p_ = static_cast<unsigned char*>(base_);
+      madvise(base_, span, MADV_HUGEPAGE);  // advice: without it the memory is still fine
+      return;
+    }
+  }
+#endif
+  base_ = std::calloc(bytes, 1);
+  if (!base_) throw std::bad_alloc();
+  p_ = static_cast<unsigned char*>(base_);
+}
+
+HostBytes::~HostBytes() {
+  if (!base_) return;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (mapped_) {
+    munmap(base_, mapped_);
+    return;
+  }
+#endif
+  std::free(base_);
+}
 
 TlmBank::TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
                  int word_bytes)
@@ -13,7 +55,7 @@ TlmBank::TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, cons
       tm_(memory_cycle),
       wb_(word_bytes == 1 ? 1 : 2),
       words_(size_t(g.read_cycles())),
-      mem_(words_ * size_t(wb_), 0) {
+      mem_(words_ * size_t(wb_)) {
   socket.register_b_transport(this, &TlmBank::b_transport);
   socket.register_transport_dbg(this, &TlmBank::transport_dbg);
 }
@@ -67,9 +109,9 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
       return;
     }
     if (cmd == tlm::TLM_READ_COMMAND)
-      std::memcpy(data, &mem_[size_t(addr)], len);
+      std::memcpy(data, mem_.data() + addr, len);
     else
-      std::memcpy(&mem_[size_t(addr)], data, len);
+      std::memcpy(mem_.data() + addr, data, len);
   }
   if (cmd == tlm::TLM_READ_COMMAND) words_read_ += beats;
   // One access per T_m: the burst occupies the bank for `beats` memory cycles.

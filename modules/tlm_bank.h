@@ -18,12 +18,47 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "golden/volume.h"
 #include "modules/arch.h"
 
 namespace ppconv::arch {
+
+// Zero-initialised host memory for the tlm level's large arrays (a bank's words, the convolution
+// block's ring of slices): taken from the OS directly and, from 1 MB on Linux, 2 MB aligned and
+// advised for transparent huge pages, so that first touching it costs a page fault per 2 MB
+// rather than per 4 KB (page faults are what the elaboration of a large frame spends most of its
+// time on). A host speed-up only: the contents are those of a zeroed std::vector.
+class HostBytes {
+ public:
+  HostBytes() = default;
+  explicit HostBytes(size_t bytes);
+  ~HostBytes();
+  HostBytes(HostBytes&& o) noexcept { swap(o); }
+  HostBytes& operator=(HostBytes&& o) noexcept {
+    swap(o);
+    return *this;
+  }
+  HostBytes(const HostBytes&) = delete;
+  HostBytes& operator=(const HostBytes&) = delete;
+  unsigned char* data() { return p_; }
+  const unsigned char* data() const { return p_; }
+  size_t size() const { return n_; }
+
+ private:
+  void swap(HostBytes& o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    std::swap(base_, o.base_);
+    std::swap(mapped_, o.mapped_);
+  }
+  unsigned char* p_ = nullptr;
+  size_t n_ = 0;
+  void* base_ = nullptr;  // what to give back, and its length (0: from calloc)
+  size_t mapped_ = 0;
+};
 
 // Per-beat word indices of a burst (a gather/scatter list). Mandatory for the bank when present:
 // beats = data_length / 2 entries.
@@ -62,7 +97,7 @@ class TlmBank : public sc_core::sc_module {
   size_t burst_beats_ = 0;
   int wb_;
   size_t words_;
-  std::vector<unsigned char> mem_;  // V^3/N_p words, 0 until the host's load
+  HostBytes mem_;  // V^3/N_p words, 0 until the host's load
   uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
 };
 
