@@ -500,36 +500,52 @@ TlmTop::TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOpti
 }
 
 void TlmTop::load(const Volume& vol) {
-  const int V = geo.V, Np = geo.Np, words = geo.cycles_per_row;
+  const int V = geo.V, Np = geo.Np, Q = geo.cycles_per_row;
   const unsigned wb = unsigned(word_bytes);
-  std::vector<unsigned char> block(size_t(words) * wb);
+  const size_t slice_words = size_t(geo.cycles_per_slice);  // of a bank: V rows of Q words
+  const int X = vol.dims[0], Y = vol.dims[1], Z = vol.dims[2];
+  // Slice z of every bank, filled row by row: row (y, z) of the cube in skew order (word m holds
+  // x = (m - y - z) mod V, 0 past the volume), then word q of bank n is skew index q N_p + n.
+  std::vector<unsigned char> block(size_t(Np) * slice_words * wb);
+  std::vector<uint16_t> skewed(static_cast<size_t>(V));
   tlm::tlm_generic_payload t;
   t.set_command(tlm::TLM_WRITE_COMMAND);
-  t.set_data_ptr(block.data());
-  t.set_data_length(unsigned(words) * wb);
-  t.set_streaming_width(unsigned(words) * wb);
-  const int X = vol.dims[0], Y = vol.dims[1], Z = vol.dims[2];
-  for (int z = 0; z < V; ++z)
+  t.set_data_length(unsigned(slice_words * wb));
+  t.set_streaming_width(unsigned(slice_words * wb));
+  for (int z = 0; z < V; ++z) {
     for (int y = 0; y < V; ++y) {
-      const bool inside = y < Y && z < Z;
-      const uint16_t* src = inside ? &vol.data[vol.index(0, y, z)] : nullptr;
+      const int c = mod(long(y) + z, V);
+      if (y < Y && z < Z) {
+        // skewed[(x + c) mod V] = voxel x, for x < X; the rest of the row is padding
+        const uint16_t* src = &vol.data[vol.index(0, y, z)];
+        std::fill(skewed.begin(), skewed.end(), 0);
+        const int first = std::min(X, V - c);
+        std::copy(src, src + first, skewed.begin() + c);
+        std::copy(src + first, src + X, skewed.begin());
+      } else {
+        std::fill(skewed.begin(), skewed.end(), 0);
+      }
       for (int n = 0; n < Np; ++n) {
-        int x = mod(long(n) - y - z, V);
-        for (int q = 0; q < words; ++q) {
-          const uint16_t v = inside && x < X ? src[x] : 0;
-          if (wb == 1)
-            block[size_t(q)] = static_cast<unsigned char>(v);
-          else
-            std::memcpy(&block[2 * size_t(q)], &v, 2);
-          x += Np;
-          if (x >= V) x -= V;
+        const uint16_t* from = skewed.data() + n;
+        const size_t at = size_t(n) * slice_words + size_t(y) * Q;
+        if (wb == 1) {
+          unsigned char* to = block.data() + at;
+          for (int q = 0; q < Q; ++q) to[q] = static_cast<unsigned char>(from[size_t(q) * Np]);
+        } else {
+          unsigned char* to = block.data() + 2 * at;
+          for (int q = 0; q < Q; ++q) std::memcpy(to + 2 * q, &from[size_t(q) * Np], 2);
         }
-        t.set_address((uint64_t(y) * words + uint64_t(z) * geo.cycles_per_slice) * wb);
-        const unsigned done = bank[size_t(n)].socket.get_base_export()->transport_dbg(t);
-        if (done != t.get_data_length()) SC_REPORT_ERROR("ppconv/tlm/top", "the host's load of a bank was short");
-        loaded_bytes_ += done;
       }
     }
+    // one debug WRITE per bank and slice: its rows y are consecutive, y V/N_p + z V^2/N_p + q
+    for (int n = 0; n < Np; ++n) {
+      t.set_data_ptr(block.data() + size_t(n) * slice_words * wb);
+      t.set_address(uint64_t(z) * slice_words * wb);
+      const unsigned done = bank[size_t(n)].socket.get_base_export()->transport_dbg(t);
+      if (done != t.get_data_length()) SC_REPORT_ERROR("ppconv/tlm/top", "the host's load of a bank was short");
+      loaded_bytes_ += done;
+    }
+  }
 }
 
 uint16_t TlmTop::peek(int bank_n, long index) {

@@ -178,7 +178,8 @@ class TlmTop : public sc_core::sc_module {
   // The host's load over the banks' debug ports, what MemoryBank::load stores: voxel (x, y, z) of
   // the V^3 cube in bank bank_of(x, y, z) at index index_of(x, y, z), padding 0. Row (y, z) of
   // the cube fills V/N_p consecutive words y V/N_p + z V^2/N_p + q of every bank n, word q being
-  // the voxel of skew index m = q N_p + n, x = (m - y - z) mod V: one debug WRITE per row and bank.
+  // the voxel of skew index m = q N_p + n, x = (m - y - z) mod V; slice z of a bank is its V^2/N_p
+  // consecutive words from z V^2/N_p: one debug WRITE per slice and bank.
   void load(const Volume& vol);
   // The host's backdoor to a bank (debug transport, untimed): read or overwrite one word (a value
   // wider than the bank's word is truncated to it).
