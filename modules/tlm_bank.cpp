@@ -14,7 +14,7 @@ HostBytes::HostBytes(size_t bytes) : n_(bytes) {
   if (bytes == 0) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr size_t kHuge = size_t(2) << 20;
-  if (bytes >= kHuge / 2) {
+  if (bytes >= kHuge / 8) {
     // anonymous memory is zero; map a huge page more than needed, keep a 2 MB aligned span
     const size_t span = (bytes + kHuge - 1) / kHuge * kHuge;
     void* m = mmap(nullptr, span + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -48,14 +48,15 @@ HostBytes::~HostBytes() {
 }
 
 TlmBank::TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
-                 int word_bytes)
+                 int word_bytes, unsigned char* words)
     : sc_module(name),
       socket("socket"),
       n_(bank),
       tm_(memory_cycle),
       wb_(word_bytes == 1 ? 1 : 2),
       words_(size_t(g.read_cycles())),
-      mem_(words_ * size_t(wb_)) {
+      own_(words ? 0 : words_ * size_t(wb_)),
+      mem_(words ? words : own_.data()) {
   socket.register_b_transport(this, &TlmBank::b_transport);
   socket.register_transport_dbg(this, &TlmBank::transport_dbg);
 }
@@ -93,7 +94,7 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
         return;
       }
     ++gathers_;
-    unsigned char* mem = mem_.data();
+    unsigned char* mem = mem_;
     const int64_t* ix = gather->index;
     if (cmd == tlm::TLM_READ_COMMAND) {
       if (wb == 1)
@@ -109,9 +110,9 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
       return;
     }
     if (cmd == tlm::TLM_READ_COMMAND)
-      std::memcpy(data, mem_.data() + addr, len);
+      std::memcpy(data, mem_ + addr, len);
     else
-      std::memcpy(mem_.data() + addr, data, len);
+      std::memcpy(mem_ + addr, data, len);
   }
   if (cmd == tlm::TLM_READ_COMMAND) words_read_ += beats;
   // One access per T_m: the burst occupies the bank for `beats` memory cycles.
@@ -126,10 +127,10 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
 
 unsigned int TlmBank::transport_dbg(tlm::tlm_generic_payload& t) {
   const uint64_t addr = t.get_address();
-  const size_t bytes = mem_.size();
+  const size_t bytes = words_ * size_t(wb_);
   if (addr >= bytes) return 0;
   const unsigned len = unsigned(std::min<uint64_t>(t.get_data_length(), bytes - addr));
-  unsigned char* base = mem_.data() + addr;
+  unsigned char* base = mem_ + addr;
   if (t.get_command() == tlm::TLM_READ_COMMAND)
     std::memcpy(t.get_data_ptr(), base, len);
   else if (t.get_command() == tlm::TLM_WRITE_COMMAND)

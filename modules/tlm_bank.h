@@ -27,7 +27,7 @@
 namespace ppconv::arch {
 
 // Zero-initialised host memory for the tlm level's large arrays (a bank's words, the convolution
-// block's ring of slices): taken from the OS directly and, from 1 MB on Linux, 2 MB aligned and
+// block's ring of slices): taken from the OS directly and, from 256 KB on Linux, 2 MB aligned and
 // advised for transparent huge pages, so that first touching it costs a page fault per 2 MB
 // rather than per 4 KB (page faults are what the elaboration of a large frame spends most of its
 // time on). A host speed-up only: the contents are those of a zeroed std::vector.
@@ -75,9 +75,12 @@ class TlmBank : public sc_core::sc_module {
 
   tlm_utils::simple_target_socket<TlmBank> socket;
 
-  // word_bytes: 1 (voxels of up to 8 bits) or 2.
+  // word_bytes: 1 (voxels of up to 8 bits) or 2. words: where the bank keeps its words, zeroed
+  // memory of size_bytes(g, word_bytes) its owner keeps (the top holds every bank's in one
+  // block); null: the bank allocates its own.
   TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
-          int word_bytes = 2);
+          int word_bytes = 2, unsigned char* words = nullptr);
+  static size_t size_bytes(const Geometry& g, int word_bytes) { return size_t(g.read_cycles()) * (word_bytes == 1 ? 1 : 2); }
   static int word_bytes_for(int voxel_bits) { return voxel_bits <= 8 ? 1 : 2; }
 
   int bank() const { return n_; }
@@ -97,7 +100,8 @@ class TlmBank : public sc_core::sc_module {
   size_t burst_beats_ = 0;
   int wb_;
   size_t words_;
-  HostBytes mem_;  // V^3/N_p words, 0 until the host's load
+  HostBytes own_;                // the words when the bank allocates them
+  unsigned char* mem_ = nullptr;  // V^3/N_p words, 0 until the host's load
   uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
 };
 

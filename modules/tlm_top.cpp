@@ -490,7 +490,11 @@ TlmTop::TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOpti
   const int Np = geo.Np;
   quantum = memory_cycle * (opt.quantum_cycles > 0 ? opt.quantum_cycles : double(geo.cycles_per_slice));
   word_bytes = TlmBank::word_bytes_for(p.volume.bits);
-  bank.init(size_t(Np), [&](const char* n, size_t i) { return new TlmBank(n, int(i), geo, memory_cycle, word_bytes); });
+  const size_t bank_bytes = TlmBank::size_bytes(geo, word_bytes);
+  bank_words = HostBytes(bank_bytes * size_t(Np));
+  bank.init(size_t(Np), [&](const char* n, size_t i) {
+    return new TlmBank(n, int(i), geo, memory_cycle, word_bytes, bank_words.data() + i * bank_bytes);
+  });
   address_generator =
       std::make_unique<TlmAddressGenerator>("address_generator", geo, memory_cycle, quantum, word_bytes);
   convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle, opt.threads);

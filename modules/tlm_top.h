@@ -171,6 +171,7 @@ class TlmTop : public sc_core::sc_module {
   Geometry geo;
   sc_core::sc_time memory_cycle, quantum;
   int word_bytes = 2;  // the banks' word: 1 byte for 8-bit volumes, 2 for 16-bit ones
+  HostBytes bank_words;  // every bank's words, bank n's from n TlmBank::size_bytes (one block)
   sc_core::sc_vector<TlmBank> bank{"bank"};
   std::unique_ptr<TlmAddressGenerator> address_generator;
   std::unique_ptr<TlmConvolution> convolution;
