@@ -127,8 +127,6 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   const size_t slot_n = size_t(Ni_) * Nj_;
   pad_ = M_;  // margin of zeros on either side of a row: the i-taps never leave it
   stride_ = size_t(Ni_) + 2 * size_t(pad_);
-  slice_.assign(stride_ * size_t(Nj_), 0);
-  a_.assign(slot_n, 0);
   wi_.assign(size_t(M_) * size_t(Ni_), 0);
   wj_.assign(size_t(M_) * size_t(Nj_), 0);
   const size_t phases = size_t(1) << p.cfg.fmt.phase_bits;
@@ -144,9 +142,16 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   }
   // One thread composites right behind the passes; a worker gets room to run behind.
   R_ = two ? M_ + kSlack : M_;
+  // the zeroed slice buffer (its margins stay 0), a and the ring's b, 64-byte aligned parts
+  auto part = [](size_t bytes) { return (bytes + 63) / 64 * 64; };
+  const size_t slice_bytes = part(stride_ * size_t(Nj_) * 2), plane_bytes = part(slot_n * 4);
+  store_ = HostBytes(slice_bytes + plane_bytes * size_t(1 + R_));
+  slice_ = reinterpret_cast<uint16_t*>(store_.data());
+  a_ = reinterpret_cast<int32_t*>(store_.data() + slice_bytes);
   ring_.resize(size_t(R_));
-  for (Slot& sl : ring_) {
-    sl.b.resize(slot_n);
+  for (int n = 0; n < R_; ++n) {
+    Slot& sl = ring_[size_t(n)];
+    sl.b = reinterpret_cast<int32_t*>(store_.data() + slice_bytes + plane_bytes * size_t(1 + n));
     sl.ri.reserve(size_t(Ni_));
     sl.rj.resize(size_t(Nj_));
     sl.wk.resize(size_t(M_));
@@ -356,7 +361,7 @@ void TlmConvolution::i_pass() {
 void TlmConvolution::j_pass(int slot) {
   const Formats& fm = cfg_.fmt;
   const int M = M_, off = off_, Ni = Ni_, Nj = Nj_;
-  int32_t* b = ring_[size_t(slot)].b.data();
+  int32_t* b = ring_[size_t(slot)].b;
   auto rows = [&](auto* acc) {
     for (int j = 0; j < Nj; ++j) {
       const int* w = &wj_[size_t(j) * M];
@@ -386,7 +391,7 @@ void TlmConvolution::k_band(int k, int band, int t) {
   int64_t* wt = sc.wt.data();
   int taps = 0;
   for (int n = std::max(0, -(k + off)); n < std::min(M, Nk_ - (k + off)); ++n) {
-    bk[taps] = ring_[size_t((k + off + n) % R_)].b.data();
+    bk[taps] = ring_[size_t((k + off + n) % R_)].b;
     wt[taps++] = sl.wk[size_t(n)];
   }
   int32_t* sv = sc.sv.data();

@@ -95,10 +95,11 @@ class TlmConvolution : public sc_core::sc_module {
   sc_core::sc_time tm_;
   FixedCompositor comp_;
   int Ni_, Nj_, Nk_, M_, off_, ahead_;
-  std::vector<uint16_t> slice_;  // the slice being read, real (i, j), j-major, rows of stride_
+  HostBytes store_;            // one block for the slice buffer, a and the ring's b
+  uint16_t* slice_ = nullptr;  // the slice being read, real (i, j), j-major, rows of stride_
   int pad_ = 0;
   size_t stride_ = 0;
-  std::vector<int32_t> a_;
+  int32_t* a_ = nullptr;
   std::vector<int> wi_;  // [l][i]: tap l of slot i, 0 for a tap outside the volume
   std::vector<int> wj_;  // [j][m]
   bool i_32_ = false, j_32_ = false;  // the slice's i- and j-pass sums fit 32 bits
@@ -118,7 +119,7 @@ class TlmConvolution : public sc_core::sc_module {
     int i, u;
   };
   struct Slot {
-    std::vector<int32_t> b;
+    int32_t* b = nullptr;  // N_i N_j, in store_
     std::vector<Sample> ri;   // the samples of each of the slice's rows
     std::vector<SlotRay> rj;  // by j
     std::vector<int> wk;      // the k-group's weights of the slice (M)
