@@ -47,6 +47,17 @@ HostBytes::~HostBytes() {
   std::free(base_);
 }
 
+unsigned char* HostArena::take(size_t bytes) {
+  bytes = (bytes + 63) / 64 * 64;
+  if (blocks_.empty() || used_ + bytes > blocks_.back().size()) {
+    blocks_.emplace_back(std::max(bytes, size_t(2) << 20));
+    used_ = 0;
+  }
+  unsigned char* p = blocks_.back().data() + used_;
+  used_ += bytes;
+  return p;
+}
+
 TlmBank::TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
                  int word_bytes, unsigned char* words)
     : sc_module(name),

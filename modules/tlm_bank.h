@@ -60,6 +60,19 @@ class HostBytes {
   size_t mapped_ = 0;
 };
 
+// Zeroed host memory handed out in pieces from blocks of at least 2 MB (HostBytes): the tlm
+// level's arrays (the banks' words, the convolution block's buffers) share huge pages, so that a
+// small frame's first touch costs a page fault or two instead of one per 4 KB. A piece lives as
+// long as the arena.
+class HostArena {
+ public:
+  unsigned char* take(size_t bytes);  // 64-byte aligned
+
+ private:
+  std::vector<HostBytes> blocks_;
+  size_t used_ = 0;  // of the last block
+};
+
 // Per-beat word indices of a burst (a gather/scatter list). Mandatory for the bank when present:
 // beats = data_length / 2 entries.
 struct GatherExtension : tlm::tlm_extension<GatherExtension> {

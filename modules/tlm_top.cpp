@@ -5,6 +5,9 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#if defined(__linux__)
+#include <pthread.h>
+#endif
 
 namespace ppconv::arch {
 
@@ -105,11 +108,13 @@ constexpr int kSlack = 6;
 // Base-plane rows per band of the compositing: small enough for the two threads to share the
 // work of a slice, large enough that taking a band costs little beside compositing it.
 constexpr int kBandRows = 8, kMaxBands = 64;
+// The smallest frame (N_i N_j N_k) the convolution block takes a worker thread for by default.
+constexpr long kWorkerSlots = 1L << 21;
 
 }  // namespace
 
 TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
-                               const sc_core::sc_time& memory_cycle, int threads)
+                               const sc_core::sc_time& memory_cycle, HostArena& arena, int threads)
     : sc_module(name),
       socket("socket"),
       geo_(g),
@@ -123,7 +128,10 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
       M_(p.cfg.kernel.M),
       off_(p.cfg.kernel.first_tap_offset()),
       ahead_(M_ - 1 + off_) {
-  const bool two = threads == 2 || (threads != 1 && std::thread::hardware_concurrency() >= 2);
+  // A worker pays off from about 128^3 slots: a small frame is over before it has started (the
+  // host takes up to milliseconds to run a new thread) and does not cover its set-up.
+  const bool two = threads == 2 || (threads == 0 && std::thread::hardware_concurrency() >= 2 &&
+                                    double(Ni_) * Nj_ * Nk_ >= double(kWorkerSlots));
   const size_t slot_n = size_t(Ni_) * Nj_;
   pad_ = M_;  // margin of zeros on either side of a row: the i-taps never leave it
   stride_ = size_t(Ni_) + 2 * size_t(pad_);
@@ -134,24 +142,19 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   table_.gen_of.assign(phases, 0);
   band_h_ = std::max(kBandRows, (fz_.base_h + kMaxBands - 1) / kMaxBands);
   bands_ = std::max(1, (fz_.base_h + band_h_ - 1) / band_h_);
-  next_k_ = std::make_unique<std::atomic<int>[]>(size_t(bands_));
-  busy_ = std::make_unique<std::atomic<bool>[]>(size_t(bands_));
-  for (int n = 0; n < bands_; ++n) {
-    next_k_[size_t(n)].store(0);
-    busy_[size_t(n)].store(false);
-  }
+  band_.reset(new Band[size_t(bands_)]);
   // One thread composites right behind the passes; a worker gets room to run behind.
   R_ = two ? M_ + kSlack : M_;
   // the zeroed slice buffer (its margins stay 0), a and the ring's b, 64-byte aligned parts
   auto part = [](size_t bytes) { return (bytes + 63) / 64 * 64; };
   const size_t slice_bytes = part(stride_ * size_t(Nj_) * 2), plane_bytes = part(slot_n * 4);
-  store_ = HostBytes(slice_bytes + plane_bytes * size_t(1 + R_));
-  slice_ = reinterpret_cast<uint16_t*>(store_.data());
-  a_ = reinterpret_cast<int32_t*>(store_.data() + slice_bytes);
+  unsigned char* store = arena.take(slice_bytes + plane_bytes * size_t(1 + R_));
+  slice_ = reinterpret_cast<uint16_t*>(store);
+  a_ = reinterpret_cast<int32_t*>(store + slice_bytes);
   ring_.resize(size_t(R_));
   for (int n = 0; n < R_; ++n) {
     Slot& sl = ring_[size_t(n)];
-    sl.b = reinterpret_cast<int32_t*>(store_.data() + slice_bytes + plane_bytes * size_t(1 + n));
+    sl.b = reinterpret_cast<int32_t*>(store + slice_bytes + plane_bytes * size_t(1 + n));
     sl.ri.reserve(size_t(Ni_));
     sl.rj.resize(size_t(Nj_));
     sl.wk.resize(size_t(M_));
@@ -179,7 +182,14 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
     no_op_[size_t(n)] = probe.alpha_acc(n, 0) == 0 && c[0] == 0 && c[1] == 0 && c[2] == 0;
   }
   socket.register_b_transport(this, &TlmConvolution::b_transport);
-  if (two) worker_ = std::thread([this] { worker(); });
+  if (two) {
+    worker_ = std::thread([this] {
+#if defined(__linux__)
+      pthread_setname_np(pthread_self(), "tlm-compositor");  // as perf and top show it
+#endif
+      worker();
+    });
+  }
 }
 
 TlmConvolution::~TlmConvolution() {
@@ -428,27 +438,27 @@ bool TlmConvolution::composite_band(int t, int last) {
   // the band furthest behind first: it holds the oldest slot of the ring
   int pick = -1, pick_k = last + 1;
   for (int n = 0; n < bands_; ++n) {
-    const int k = next_k_[size_t(n)].load(std::memory_order_relaxed);
-    if (k < pick_k && !busy_[size_t(n)].load(std::memory_order_relaxed)) {
+    const int k = band_[size_t(n)].next_k.load(std::memory_order_relaxed);
+    if (k < pick_k && !band_[size_t(n)].busy.load(std::memory_order_relaxed)) {
       pick = n;
       pick_k = k;
     }
   }
   if (pick < 0) return false;
-  if (busy_[size_t(pick)].exchange(true, std::memory_order_acquire)) return true;  // taken meanwhile: look again
-  const int k = next_k_[size_t(pick)].load(std::memory_order_relaxed);
+  if (band_[size_t(pick)].busy.exchange(true, std::memory_order_acquire)) return true;  // taken meanwhile: look again
+  const int k = band_[size_t(pick)].next_k.load(std::memory_order_relaxed);
   if (k <= last) {
     k_band(k, pick, t);
-    next_k_[size_t(pick)].store(k + 1, std::memory_order_release);
+    band_[size_t(pick)].next_k.store(k + 1, std::memory_order_release);
   }
-  busy_[size_t(pick)].store(false, std::memory_order_release);
+  band_[size_t(pick)].busy.store(false, std::memory_order_release);
   return true;
 }
 
 void TlmConvolution::composited_before(int k) {
   for (int spin = 0;; ++spin) {
     bool done = true;
-    for (int n = 0; n < bands_ && done; ++n) done = next_k_[size_t(n)].load(std::memory_order_acquire) >= k;
+    for (int n = 0; n < bands_ && done; ++n) done = band_[size_t(n)].next_k.load(std::memory_order_acquire) >= k;
     if (done) return;
     // Composite a band that is behind; when the worker has every such band, wait for it.
     if (!composite_band(0, k - 1)) {
@@ -495,14 +505,13 @@ TlmTop::TlmTop(sc_core::sc_module_name name, const Prepared& p, const TlmTopOpti
   const int Np = geo.Np;
   quantum = memory_cycle * (opt.quantum_cycles > 0 ? opt.quantum_cycles : double(geo.cycles_per_slice));
   word_bytes = TlmBank::word_bytes_for(p.volume.bits);
-  const size_t bank_bytes = TlmBank::size_bytes(geo, word_bytes);
-  bank_words = HostBytes(bank_bytes * size_t(Np));
+  unsigned char* words = arena.take(TlmBank::size_bytes(geo, word_bytes) * size_t(Np));  // one piece for all
   bank.init(size_t(Np), [&](const char* n, size_t i) {
-    return new TlmBank(n, int(i), geo, memory_cycle, word_bytes, bank_words.data() + i * bank_bytes);
+    return new TlmBank(n, int(i), geo, memory_cycle, word_bytes, words + i * TlmBank::size_bytes(geo, word_bytes));
   });
   address_generator =
       std::make_unique<TlmAddressGenerator>("address_generator", geo, memory_cycle, quantum, word_bytes);
-  convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle, opt.threads);
+  convolution = std::make_unique<TlmConvolution>("convolution", geo, p, memory_cycle, arena, opt.threads);
   for (int n = 0; n < Np; ++n) address_generator->bank[size_t(n)]->bind(bank[size_t(n)].socket);
   address_generator->rows.bind(convolution->socket);
   load(p.volume);

@@ -12,8 +12,8 @@
 // composited again, since format.h step 6 adds exactly 0 to it; and neither is a sample whose
 // classified opacity adds nothing even to an empty ray, since it then adds exactly 0 to any ray.
 // Their samples are still counted.)
-// The arithmetic runs on the host's SystemC thread and, with two cores, one worker thread that
-// composites behind it (a speed-up of the simulation, not part of the model: the worker never
+// The arithmetic runs on the host's SystemC thread and, with two cores and a large enough frame,
+// one worker thread that composites behind it (a speed-up of the simulation, not part of the model: the worker never
 // calls the SystemC kernel, and the image is the same bit for bit on one thread or two).
 // It consumes the rows at the rate the banks deliver them and annotates, on the frame's last
 // row, the drain of the pipeline: the three groups' latencies A + (M - 1)(1 + period) + 1 (as
@@ -57,9 +57,11 @@ class TlmConvolution : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<TlmConvolution> socket;
 
-  // threads: the host threads of the arithmetic, 1 or 2 (0: 2 when the host has two cores).
+  // threads: the host threads of the arithmetic, 1 or 2 (0: 2 when the host has two cores and the
+  // frame has at least 2^21 slots).
+  // The block's buffers come from `arena` (which must outlive it).
   TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
-                 const sc_core::sc_time& memory_cycle, int threads = 0);
+                 const sc_core::sc_time& memory_cycle, HostArena& arena, int threads = 0);
   ~TlmConvolution() override;
   TlmConvolution(const TlmConvolution&) = delete;
   TlmConvolution& operator=(const TlmConvolution&) = delete;
@@ -95,7 +97,6 @@ class TlmConvolution : public sc_core::sc_module {
   sc_core::sc_time tm_;
   FixedCompositor comp_;
   int Ni_, Nj_, Nk_, M_, off_, ahead_;
-  HostBytes store_;            // one block for the slice buffer, a and the ring's b
   uint16_t* slice_ = nullptr;  // the slice being read, real (i, j), j-major, rows of stride_
   int pad_ = 0;
   size_t stride_ = 0;
@@ -119,7 +120,7 @@ class TlmConvolution : public sc_core::sc_module {
     int i, u;
   };
   struct Slot {
-    int32_t* b = nullptr;  // N_i N_j, in store_
+    int32_t* b = nullptr;  // N_i N_j
     std::vector<Sample> ri;   // the samples of each of the slice's rows
     std::vector<SlotRay> rj;  // by j
     std::vector<int> wk;      // the k-group's weights of the slice (M)
@@ -139,10 +140,16 @@ class TlmConvolution : public sc_core::sc_module {
   // not depend on which thread did what. The bands of a slice are disjoint sets of rows j, since
   // enabled slots serve distinct rays (checked in set_up_slice).
   int bands_ = 1, band_h_ = 1;
-  std::unique_ptr<std::atomic<int>[]> next_k_;  // by band: the next slice to composite
-  std::unique_ptr<std::atomic<bool>[]> busy_;   // by band: a thread is compositing it
-  std::atomic<int> ready_k_{-1};  // the last slice whose k-pass has its M slices of b
-  struct Scratch {  // each host thread's rows of sums and samples, k-taps, and its sample count
+  // What the threads share sits on cache lines of its own, away from what one thread writes often.
+  struct alignas(64) Band {
+    std::atomic<int> next_k{0};      // the next slice to composite
+    std::atomic<bool> busy{false};   // a thread is compositing it
+  };
+  std::unique_ptr<Band[]> band_;
+  alignas(64) std::atomic<int> ready_k_{-1};  // the last slice whose k-pass has its M slices of b
+  // The worker spins a while after its last band, then sleeps until the next slice or the end.
+  std::atomic<bool> stop_{false}, sleeping_{false};
+  struct alignas(64) Scratch {  // each host thread's rows of sums and samples, k-taps, and its sample count
     std::vector<int64_t> acc;
     std::vector<int32_t> acc32, sv;
     std::vector<const int32_t*> bk;  // the k-group's taps: b of the slices in range, weights
@@ -150,19 +157,18 @@ class TlmConvolution : public sc_core::sc_module {
     uint64_t samples = 0;
   };
   Scratch scratch_[2];
-  // The worker spins a while after its last band, then sleeps until the next slice or the end.
-  std::atomic<bool> stop_{false}, sleeping_{false};
   std::mutex m_;
   std::condition_variable cv_;
   std::thread worker_;
 
-  uint64_t samples_ = 0, rows_ = 0, voxels_in_ = 0;
+  alignas(64) uint64_t samples_ = 0;
+  uint64_t rows_ = 0, voxels_in_ = 0;
   bool frame_done_ = false;
 };
 
 struct TlmTopOptions {
   double quantum_cycles = 0;  // global quantum in T_m; 0: one slice (V^2/N_p)
-  int threads = 0;            // host threads of the convolution block's arithmetic: 1, 2, 0 = as many cores (<= 2)
+  int threads = 0;            // host threads of the convolution block's arithmetic: 1, 2, 0 = TlmConvolution's choice
 };
 
 class TlmTop : public sc_core::sc_module {
@@ -172,7 +178,7 @@ class TlmTop : public sc_core::sc_module {
   Geometry geo;
   sc_core::sc_time memory_cycle, quantum;
   int word_bytes = 2;  // the banks' word: 1 byte for 8-bit volumes, 2 for 16-bit ones
-  HostBytes bank_words;  // every bank's words, bank n's from n TlmBank::size_bytes (one block)
+  HostArena arena;  // the banks' words and the convolution block's buffers
   sc_core::sc_vector<TlmBank> bank{"bank"};
   std::unique_ptr<TlmAddressGenerator> address_generator;
   std::unique_ptr<TlmConvolution> convolution;

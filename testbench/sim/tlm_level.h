@@ -17,7 +17,8 @@ namespace ppconv {
 struct TlmOptions {
   double quantum_cycles = 0;  // global quantum in T_m; 0: one slice (V^2/N_p cycles)
   // Host threads of the convolution block's arithmetic (the SystemC thread and a worker): 1 or
-  // 2; 0: 2 when the host has two cores. The image and every count are the same either way.
+  // 2; 0: 2 when the host has two cores and the frame at least 2^21 slots (about 128^3). The
+  // image and every count are the same either way.
   int threads = 0;
   // Fault injection through a bank target's debug transport, after the host's load (the test
   // that the data really come from the banks).
