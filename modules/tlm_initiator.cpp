@@ -11,6 +11,8 @@ RowAddress::RowAddress(const Geometry& g)
     : g_(g), coef_{0, long(g.cycles_per_row), long(g.V) * g.V / g.Np}, pipe_of_(size_t(g.Np)) {
   for (int n = 0; n < g.Np; ++n) pipe_of_[size_t(n)] = g.bank_of_pipe(n);  // the mapping is its own inverse
   ci_ = coef_[g.axis_obj[kI]];
+  for (int b = 0; b < 31; ++b)
+    if (g.Np == 1 << b) np_shift_ = b;
 }
 
 void RowAddress::row(int r, int k) {
@@ -32,30 +34,34 @@ bool RowAddress::indices(int n, int64_t* index) const {
   const int ri = d > 0 ? vi : V - 1 - vi;
   int s = ri + c_;  // < 3V
   while (s >= V) s -= V;
-  const int q = s / Np;
+  const int q = div_np(s);
   const long ci = ci_;
+  int64_t v = q + base_ + ci * ri;
+  index[0] = v;
+  // consecutive words: step 1 (d > 0, ci = 0: i is storage x, whose index has no ri term) and
+  // no wrap of q inside the row (q starts at 0)
+  if (Q == 1 || (d > 0 && ci == 0 && q == 0)) return true;
   const int64_t step = d * (1 + ci * Np);
   // first beats past each wrap
   const int bq = d > 0 ? Q - q : q + 1;
-  const int br = d > 0 ? (V - ri + Np - 1) / Np : ri / Np + 1;
+  const int br = d > 0 ? div_np(V - ri + Np - 1) : div_np(ri) + 1;
   const int64_t jq = -int64_t(d) * Q, jr = -int64_t(d) * ci * V;
   const int b1 = std::min(std::min(bq, br), Q), b2 = std::min(std::max(bq, br), Q);
-  int64_t v = q + base_ + ci * ri;
-  for (int b = 0; b < b1; ++b) index[b] = v + b * step;
+  for (int b = 1; b < b1; ++b) index[b] = v + b * step;
   v += b1 == bq ? jq : 0;
   v += b1 == br ? jr : 0;
   for (int b = b1; b < b2; ++b) index[b] = v + b * step;
   v += b2 == bq && b1 != bq ? jq : 0;
   v += b2 == br && b1 != br ? jr : 0;
   for (int b = b2; b < Q; ++b) index[b] = v + b * step;
-  // consecutive words: step 1 and no wrap inside the row
-  return Q == 1 || (step == 1 && (bq >= Q || jq == 0) && (br >= Q || jr == 0));
+  return false;
 }
 
 void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index) {
   RowAddress a(g);
   a.row(r, k);
-  a.indices(n, index);
+  if (a.indices(n, index))
+    for (int b = 1; b < g.cycles_per_row; ++b) index[b] = index[0] + b;
 }
 
 TlmAddressGenerator::TlmAddressGenerator(sc_core::sc_module_name name, const Geometry& g,

@@ -37,7 +37,8 @@ namespace ppconv::arch {
 // The bank indices of row (r, k) for physical bank n, beat g = 0 .. V/N_p - 1: equation 11 of the
 // storage coordinates of virtual voxel ((g N_p + p - rot(r, k)) mod V, r, k), computed
 // as runs of a linear function of g (the same value as Geometry::index_of(Geometry::storage(...))).
-// row() once per row, then indices() for each bank: true when the indices are consecutive.
+// row() once per row, then indices() for each bank: true when the indices are consecutive, and
+// then only index[0] is written (the burst is plain); otherwise all V/N_p (a gather).
 class RowAddress {
  public:
   explicit RowAddress(const Geometry& g);
@@ -50,6 +51,8 @@ class RowAddress {
   std::vector<int> pipe_of_;
   long base_ = 0, ci_ = 0;
   int c_ = 0, rot_ = 0;
+  int np_shift_ = -1;  // log2 N_p when N_p is a power of 2: x / N_p as a shift
+  int div_np(int x) const { return np_shift_ >= 0 ? x >> np_shift_ : x / g_.Np; }
 };
 
 // The same, for one row and bank (tests).
