@@ -95,13 +95,20 @@ int64_t abs_sum(const int* w, int n) {
 
 namespace {
 
-void cpu_relax() {
+// A wait for the other thread: a few pauses, then the core to whoever else is runnable (on a busy
+// host the thread waited for may be queued behind us).
+struct Backoff {
+  int n = 0;
+  void wait() {
+    if (++n < 64) {
 #if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#else
-  std::this_thread::yield();
+      __builtin_ia32_pause();
 #endif
-}
+    } else {
+      std::this_thread::yield();
+    }
+  }
+};
 
 // The slices of b the worker may run behind the SystemC thread (beyond the M the k-pass needs).
 constexpr int kSlack = 6;
@@ -456,17 +463,12 @@ bool TlmConvolution::composite_band(int t, int last) {
 }
 
 void TlmConvolution::composited_before(int k) {
-  for (int spin = 0;; ++spin) {
+  for (Backoff backoff;;) {
     bool done = true;
     for (int n = 0; n < bands_ && done; ++n) done = band_[size_t(n)].next_k.load(std::memory_order_acquire) >= k;
     if (done) return;
     // Composite a band that is behind; when the worker has every such band, wait for it.
-    if (!composite_band(0, k - 1)) {
-      if (spin < 4096)
-        cpu_relax();
-      else
-        std::this_thread::yield();
-    }
+    if (!composite_band(0, k - 1)) backoff.wait();
   }
 }
 
@@ -483,9 +485,9 @@ void TlmConvolution::worker() {
     }
     // Nothing to do: wait for the SystemC thread's next slice.
     const int seen = ready_k_.load(std::memory_order_acquire);
-    for (int spin = 1; active && ready_k_.load(std::memory_order_acquire) == seen && !stop_.load(); ++spin) {
-      cpu_relax();
-      if (spin % 256 == 0 && std::chrono::steady_clock::now() - since > spin_for) active = false;
+    for (Backoff backoff; active && ready_k_.load(std::memory_order_acquire) == seen && !stop_.load();) {
+      backoff.wait();
+      if (backoff.n % 64 == 0 && std::chrono::steady_clock::now() - since > spin_for) active = false;
     }
     if (!active) {
       std::unique_lock<std::mutex> lk(m_);
