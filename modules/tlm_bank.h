@@ -93,7 +93,9 @@ class TlmBank : public sc_core::sc_module {
   // block); null: the bank allocates its own.
   TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
           int word_bytes = 2, unsigned char* words = nullptr);
-  static size_t size_bytes(const Geometry& g, int word_bytes) { return size_t(g.read_cycles()) * (word_bytes == 1 ? 1 : 2); }
+  static size_t size_bytes(const Geometry& g, int word_bytes) {
+    return size_t(g.read_cycles()) * (word_bytes == 1 ? 1 : 2);
+  }
   static int word_bytes_for(int voxel_bits) { return voxel_bits <= 8 ? 1 : 2; }
 
   int bank() const { return n_; }

@@ -91,10 +91,6 @@ int64_t abs_sum(const int* w, int n) {
   return s;
 }
 
-}  // namespace
-
-namespace {
-
 // A wait for the other thread: a few pauses, then the core to whoever else is runnable (on a busy
 // host the thread waited for may be queued behind us).
 struct Backoff {
@@ -318,7 +314,8 @@ void TlmConvolution::set_up_slice(int kp, int slot) {
   sl.ri.clear();
   for (int i = 0; i < Ni; ++i) {
     const SlotRay rx = slot_ray(s, s.T0i, i, P);
-    if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) sl.ri.push_back({i, int(rx.ray)});  // (else: cannot happen)
+    // (a ray off the base plane cannot happen)
+    if (rx.enabled && rx.ray >= 0 && rx.ray < fz_.base_w) sl.ri.push_back({i, int(rx.ray)});
     const int* w = table_.get(kr, rx.phase, P, inv_sigma, W);
     int64_t sum = 0;
     for (int l = 0; l < M; ++l) {

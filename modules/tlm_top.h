@@ -13,8 +13,9 @@
 // classified opacity adds nothing even to an empty ray, since it then adds exactly 0 to any ray.
 // Their samples are still counted.)
 // The arithmetic runs on the host's SystemC thread and, with two cores and a large enough frame,
-// one worker thread that composites behind it (a speed-up of the simulation, not part of the model: the worker never
-// calls the SystemC kernel, and the image is the same bit for bit on one thread or two).
+// one worker thread that composites behind it (a speed-up of the simulation, not part of the
+// model: the worker never calls the SystemC kernel, and the image is the same bit for bit on one
+// thread or two).
 // It consumes the rows at the rate the banks deliver them and annotates, on the frame's last
 // row, the drain of the pipeline: the three groups' latencies A + (M - 1)(1 + period) + 1 (as
 // ConvolutionGroup::latency) and one cycle each for the deskew and the compositor.
@@ -58,8 +59,7 @@ class TlmConvolution : public sc_core::sc_module {
   tlm_utils::simple_target_socket<TlmConvolution> socket;
 
   // threads: the host threads of the arithmetic, 1 or 2 (0: 2 when the host has two cores and the
-  // frame has at least 2^21 slots).
-  // The block's buffers come from `arena` (which must outlive it).
+  // frame has at least 2^21 slots). The block's buffers come from `arena`, which must outlive it.
   TlmConvolution(sc_core::sc_module_name name, const Geometry& g, const Prepared& p,
                  const sc_core::sc_time& memory_cycle, HostArena& arena, int threads = 0);
   ~TlmConvolution() override;
@@ -149,7 +149,8 @@ class TlmConvolution : public sc_core::sc_module {
   alignas(64) std::atomic<int> ready_k_{-1};  // the last slice whose k-pass has its M slices of b
   // The worker spins a while after its last band, then sleeps until the next slice or the end.
   std::atomic<bool> stop_{false}, sleeping_{false};
-  struct alignas(64) Scratch {  // each host thread's rows of sums and samples, k-taps, and its sample count
+  // Each host thread's rows of sums and samples, its k-taps and its sample count.
+  struct alignas(64) Scratch {
     std::vector<int64_t> acc;
     std::vector<int32_t> acc32, sv;
     std::vector<const int32_t*> bk;  // the k-group's taps: b of the slices in range, weights
