@@ -82,8 +82,8 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
     t.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
     return;
   }
-  const size_t wb = size_t(wb_);
-  if (len % wb != 0 || len == 0 || t.get_streaming_width() < len) {
+  const size_t wb = size_t(wb_), wb_shift = wb_ == 2 ? 1 : 0;  // (a word is 1 or 2 bytes)
+  if ((len & (wb - 1)) != 0 || len == 0 || t.get_streaming_width() < len) {
     t.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
     return;
   }
@@ -91,7 +91,7 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
     t.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
     return;
   }
-  const size_t beats = len / wb;
+  const size_t beats = len >> wb_shift;
   GatherExtension* gather = nullptr;
   t.get_extension(gather);
   if (gather) {
@@ -99,14 +99,18 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
       t.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
       return;
     }
-    for (size_t b = 0; b < beats; ++b)
-      if (gather->index[b] < 0 || size_t(gather->index[b]) >= words_) {
-        t.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-        return;
-      }
+    const int64_t* ix = gather->index;
+    int64_t lo = ix[0], hi = ix[0];
+    for (size_t b = 1; b < beats; ++b) {
+      lo = std::min(lo, ix[b]);
+      hi = std::max(hi, ix[b]);
+    }
+    if (lo < 0 || uint64_t(hi) >= words_) {
+      t.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+      return;
+    }
     ++gathers_;
     unsigned char* mem = mem_;
-    const int64_t* ix = gather->index;
     if (cmd == tlm::TLM_READ_COMMAND) {
       if (wb == 1)
         for (size_t b = 0; b < beats; ++b) data[b] = mem[ix[b]];
@@ -116,7 +120,7 @@ void TlmBank::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) 
       for (size_t b = 0; b < beats; ++b) std::memcpy(mem + wb * size_t(ix[b]), data + wb * b, wb);
     }
   } else {
-    if (addr % wb != 0 || addr / wb + beats > words_) {
+    if ((addr & (wb - 1)) != 0 || (addr >> wb_shift) + beats > words_) {
       t.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
       return;
     }
