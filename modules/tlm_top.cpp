@@ -27,7 +27,8 @@ namespace {
 // The row kernels of the passes. On x86-64 with GCC they are also compiled for AVX2 and picked
 // at load time (the integer results are the same: only the instructions differ). Each comes with
 // 64-bit sums (the general case) and 32-bit ones, for a pass whose sums and rounding constant
-// provably stay below 2^31 (fits_32 below): the same integers, twice the lanes.
+// provably stay below 2^31 (fits_32 below): the same integers, twice the lanes. The stages' a
+// and b are kept in 16 bits when stage_bits() <= 16 (8-bit volumes), else in 32.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define PPCONV_TLM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -42,33 +43,45 @@ PPCONV_TLM_CLONES void mac_u16(int32_t* acc, const int* w, const uint16_t* v, in
   for (int i = 0; i < n; ++i) acc[i] += w[i] * int32_t(v[i]);
 }
 
-// acc[i] += w * a[i] (the j- and k-groups: one weight per row)
-PPCONV_TLM_CLONES void mac_i32(int64_t* acc, int64_t w, const int32_t* a, int n) {
-  for (int i = 0; i < n; ++i) acc[i] += w * a[i];
+// acc[i] += w * a[i] (the j- and k-groups: one weight per row), for sums A and stage values S
+template <class A, class S>
+inline void mac_row(A* acc, int64_t w, const S* a, int n) {
+  const A wa = A(w);
+  for (int i = 0; i < n; ++i) acc[i] += wa * A(a[i]);
 }
-PPCONV_TLM_CLONES void mac_i32(int32_t* acc, int64_t w, const int32_t* a, int n) {
-  const int32_t w32 = int32_t(w);
-  for (int i = 0; i < n; ++i) acc[i] += w32 * a[i];
-}
+PPCONV_TLM_CLONES void mac(int64_t* acc, int64_t w, const int32_t* a, int n) { mac_row(acc, w, a, n); }
+PPCONV_TLM_CLONES void mac(int32_t* acc, int64_t w, const int32_t* a, int n) { mac_row(acc, w, a, n); }
+PPCONV_TLM_CLONES void mac(int64_t* acc, int64_t w, const int16_t* a, int n) { mac_row(acc, w, a, n); }
+PPCONV_TLM_CLONES void mac(int32_t* acc, int64_t w, const int16_t* a, int n) { mac_row(acc, w, a, n); }
 
 // out[i] = fit_signed(R(acc[i], shift), bits): a stage's output format (format.h step 4)
-PPCONV_TLM_CLONES void stage_out(int32_t* out, const int64_t* acc, int n, int shift, Rounding r, int bits,
-                                 bool saturate) {
-  for (int i = 0; i < n; ++i) out[i] = int32_t(fit_signed(round_shift(acc[i], shift, r), bits, saturate));
+template <class S>
+inline void stage_row(S* out, const int64_t* acc, int n, int shift, Rounding r, int bits, bool saturate) {
+  for (int i = 0; i < n; ++i) out[i] = S(fit_signed(round_shift(acc[i], shift, r), bits, saturate));
 }
 // The same in 32 bits (shift >= 1, bits <= 31): R is (x + half) >> shift, and fit_signed clamps
 // or keeps the low `bits` bits sign-extended.
-PPCONV_TLM_CLONES void stage_out(int32_t* out, const int32_t* acc, int n, int shift, Rounding r, int bits,
-                                 bool saturate) {
+template <class S>
+inline void stage_row(S* out, const int32_t* acc, int n, int shift, Rounding r, int bits, bool saturate) {
   const int32_t half = r == Rounding::nearest ? int32_t(1) << (shift - 1) : 0;
   const int32_t hi = int32_t((uint32_t(1) << (bits - 1)) - 1), lo = -hi - 1;
   if (saturate) {
-    for (int i = 0; i < n; ++i) out[i] = std::clamp((acc[i] + half) >> shift, lo, hi);
+    for (int i = 0; i < n; ++i) out[i] = S(std::clamp((acc[i] + half) >> shift, lo, hi));
   } else {
     const int up = 32 - bits;
-    for (int i = 0; i < n; ++i) out[i] = int32_t(uint32_t((acc[i] + half) >> shift) << up) >> up;
+    for (int i = 0; i < n; ++i) out[i] = S(int32_t(uint32_t((acc[i] + half) >> shift) << up) >> up);
   }
 }
+#define PPCONV_STAGE_OUT(S, A)                                                                      \
+  PPCONV_TLM_CLONES void stage_out(S* out, const A* acc, int n, int shift, Rounding r, int bits, \
+                                   bool saturate) {                                                 \
+    stage_row(out, acc, n, shift, r, bits, saturate);                                               \
+  }
+PPCONV_STAGE_OUT(int32_t, int64_t)
+PPCONV_STAGE_OUT(int32_t, int32_t)
+PPCONV_STAGE_OUT(int16_t, int64_t)
+PPCONV_STAGE_OUT(int16_t, int32_t)
+#undef PPCONV_STAGE_OUT
 
 // out[i] = clamp(R(acc[i], shift), 0, vmax): the k-pass's scalar (format.h step 4)
 PPCONV_TLM_CLONES void sample_out(int32_t* out, const int64_t* acc, int n, int shift, Rounding r, int64_t vmax) {
@@ -150,14 +163,15 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   R_ = two ? M_ + kSlack : M_;
   // the zeroed slice buffer (its margins stay 0), a and the ring's b, 64-byte aligned parts
   auto part = [](size_t bytes) { return (bytes + 63) / 64 * 64; };
-  const size_t slice_bytes = part(stride_ * size_t(Nj_) * 2), plane_bytes = part(slot_n * 4);
+  narrow_ = p.cfg.fmt.stage_bits() <= 16;
+  const size_t slice_bytes = part(stride_ * size_t(Nj_) * 2), plane_bytes = part(slot_n * (narrow_ ? 2 : 4));
   unsigned char* store = arena.take(slice_bytes + plane_bytes * size_t(1 + R_));
   slice_ = reinterpret_cast<uint16_t*>(store);
-  a_ = reinterpret_cast<int32_t*>(store + slice_bytes);
+  a_ = store + slice_bytes;
   ring_.resize(size_t(R_));
   for (int n = 0; n < R_; ++n) {
     Slot& sl = ring_[size_t(n)];
-    sl.b = reinterpret_cast<int32_t*>(store + slice_bytes + plane_bytes * size_t(1 + n));
+    sl.b = store + slice_bytes + plane_bytes * size_t(1 + n);
     sl.ri.reserve(size_t(Ni_));
     sl.rj.resize(size_t(Nj_));
     sl.wk.resize(size_t(M_));
@@ -356,39 +370,34 @@ void TlmConvolution::set_up_slice(int kp, int slot) {
 void TlmConvolution::i_pass() {
   const Formats& fm = cfg_.fmt;
   const int M = M_, Ni = Ni_;
-  auto rows = [&](auto* acc) {
+  auto rows = [&](auto* acc, auto* a) {
     for (int j = 0; j < Nj_; ++j) {
       const uint16_t* v = &slice_[size_t(j) * stride_ + size_t(pad_ + off_)];
       std::fill(acc, acc + Ni, 0);
       for (int l = 0; l < M; ++l) mac_u16(acc, &wi_[size_t(l) * Ni], v + l, Ni);
-      stage_out(&a_[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits - fm.guard_bits, fm.rounding, fm.stage_bits(),
+      stage_out(a + size_t(j) * Ni, acc, Ni, fm.weight_frac_bits - fm.guard_bits, fm.rounding, fm.stage_bits(),
                 fm.saturate);
     }
   };
-  if (i_32_)
-    rows(scratch_[0].acc32.data());
-  else
-    rows(scratch_[0].acc.data());
+  with_stage_types(i_32_, 0, [&](auto* acc, auto* tag) { rows(acc, stage_ptr(a_, tag)); });
 }
 
 // j-group: b = R(sum_m w_m a_(j+off+m), W), into the slice's slot
 void TlmConvolution::j_pass(int slot) {
   const Formats& fm = cfg_.fmt;
   const int M = M_, off = off_, Ni = Ni_, Nj = Nj_;
-  int32_t* b = ring_[size_t(slot)].b;
-  auto rows = [&](auto* acc) {
+  auto rows = [&](auto* acc, const auto* a, auto* b) {
     for (int j = 0; j < Nj; ++j) {
       const int* w = &wj_[size_t(j) * M];
       std::fill(acc, acc + Ni, 0);
       for (int m = std::max(0, -(j + off)); m < std::min(M, Nj - (j + off)); ++m)
-        mac_i32(acc, w[m], &a_[size_t(j + off + m) * Ni], Ni);
-      stage_out(&b[size_t(j) * Ni], acc, Ni, fm.weight_frac_bits, fm.rounding, fm.stage_bits(), fm.saturate);
+        mac(acc, w[m], a + size_t(j + off + m) * Ni, Ni);
+      stage_out(b + size_t(j) * Ni, acc, Ni, fm.weight_frac_bits, fm.rounding, fm.stage_bits(), fm.saturate);
     }
   };
-  if (j_32_)
-    rows(scratch_[0].acc32.data());
-  else
-    rows(scratch_[0].acc.data());
+  with_stage_types(j_32_, 0, [&](auto* acc, auto* tag) {
+    rows(acc, stage_ptr(a_, tag), stage_ptr(ring_[size_t(slot)].b, tag));
+  });
 }
 
 // k-group over slice k's M slices, s = clamp(R(sum_n w_n b_n, W + G), 0, 2^voxel_bits - 1), then
@@ -401,7 +410,7 @@ void TlmConvolution::k_band(int k, int band, int t) {
   const Slot& sl = ring_[size_t(k % R_)];
   Scratch& sc = scratch_[t];
   // the taps inside the volume: b of slices k + off + n
-  const int32_t** bk = sc.bk.data();
+  const unsigned char** bk = sc.bk.data();
   int64_t* wt = sc.wt.data();
   int taps = 0;
   for (int n = std::max(0, -(k + off)); n < std::min(M, Nk_ - (k + off)); ++n) {
@@ -410,18 +419,17 @@ void TlmConvolution::k_band(int k, int band, int t) {
   }
   int32_t* sv = sc.sv.data();
   // sv = the samples of row j
-  auto samples = [&](auto* acc, size_t row0) {
-    std::fill(acc, acc + Ni, 0);
-    for (int n = 0; n < taps; ++n) mac_i32(acc, wt[n], bk[n] + row0, Ni);
-    sample_out(sv, acc, Ni, fm.weight_frac_bits + fm.guard_bits, fm.rounding, vmax);
+  auto samples = [&](size_t row0) {
+    with_stage_types(sl.k_32, t, [&](auto* acc, auto* tag) {
+      std::fill(acc, acc + Ni, 0);
+      for (int n = 0; n < taps; ++n) mac(acc, wt[n], stage_ptr(bk[n], tag) + row0, Ni);
+      sample_out(sv, acc, Ni, fm.weight_frac_bits + fm.guard_bits, fm.rounding, vmax);
+    });
   };
   for (int j = sl.band_j[size_t(band)]; j < sl.band_j[size_t(band) + 1]; ++j) {
     const SlotRay& ry = sl.rj[size_t(j)];
     if (!ry.enabled || ry.ray < 0 || ry.ray >= fz_.base_h) continue;  // (out of the base plane: cannot happen)
-    if (sl.k_32)
-      samples(sc.acc32.data(), size_t(j) * Ni);
-    else
-      samples(sc.acc.data(), size_t(j) * Ni);
+    samples(size_t(j) * Ni);
     const int w = int(ry.ray);
     sc.samples += sl.ri.size();
     const uint8_t* no_op = no_op_.data();

@@ -100,7 +100,33 @@ class TlmConvolution : public sc_core::sc_module {
   uint16_t* slice_ = nullptr;  // the slice being read, real (i, j), j-major, rows of stride_
   int pad_ = 0;
   size_t stride_ = 0;
-  int32_t* a_ = nullptr;
+  unsigned char* a_ = nullptr;  // the i-pass's a of the slice (int16_t or int32_t: narrow_)
+  bool narrow_ = false;         // a and b in 16 bits (stage_bits() <= 16), else 32
+  // Calls f(acc, tag) with this thread's row of 32-bit sums (sums_32) or 64-bit ones, and a null
+  // pointer of the stages' type (int16_t or int32_t) for stage_ptr.
+  template <class F>
+  void with_stage_types(bool sums_32, int t, F&& f) {
+    Scratch& sc = scratch_[t];
+    if (narrow_) {
+      if (sums_32)
+        f(sc.acc32.data(), static_cast<int16_t*>(nullptr));
+      else
+        f(sc.acc.data(), static_cast<int16_t*>(nullptr));
+    } else {
+      if (sums_32)
+        f(sc.acc32.data(), static_cast<int32_t*>(nullptr));
+      else
+        f(sc.acc.data(), static_cast<int32_t*>(nullptr));
+    }
+  }
+  template <class S>
+  static S* stage_ptr(unsigned char* p, S*) {
+    return reinterpret_cast<S*>(p);
+  }
+  template <class S>
+  static const S* stage_ptr(const unsigned char* p, S*) {
+    return reinterpret_cast<const S*>(p);
+  }
   std::vector<int> wi_;  // [l][i]: tap l of slot i, 0 for a tap outside the volume
   std::vector<int> wj_;  // [j][m]
   bool i_32_ = false, j_32_ = false;  // the slice's i- and j-pass sums fit 32 bits
@@ -114,13 +140,13 @@ class TlmConvolution : public sc_core::sc_module {
     const int* get(const Kernel& kr, int phase, int phase_bits, double inv_sigma, int weight_frac_bits);
   } table_;
 
-  // The ring of the last R >= M slices: their b (stage_bits() <= 30) and what their k-pass and
-  // compositing need. Slice k is in slot k mod R.
+  // The ring of the last R >= M slices: their b (stage_bits() <= 30: 16 or 32 bits, as a) and
+  // what their k-pass and compositing need. Slice k is in slot k mod R.
   struct Sample {  // an enabled i-slot whose ray u lies on the base plane
     int i, u;
   };
   struct Slot {
-    int32_t* b = nullptr;  // N_i N_j
+    unsigned char* b = nullptr;  // N_i N_j values (int16_t or int32_t: narrow_)
     std::vector<Sample> ri;   // the samples of each of the slice's rows
     std::vector<SlotRay> rj;  // by j
     std::vector<int> wk;      // the k-group's weights of the slice (M)
@@ -153,7 +179,7 @@ class TlmConvolution : public sc_core::sc_module {
   struct alignas(64) Scratch {
     std::vector<int64_t> acc;
     std::vector<int32_t> acc32, sv;
-    std::vector<const int32_t*> bk;  // the k-group's taps: b of the slices in range, weights
+    std::vector<const unsigned char*> bk;  // the k-group's taps: b of the slices in range, weights
     std::vector<int64_t> wt;
     uint64_t samples = 0;
   };
