@@ -18,12 +18,60 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "golden/volume.h"
 #include "modules/arch.h"
 
 namespace ppconv::arch {
+
+// Zero-initialised host memory for the tlm level's large arrays (a bank's words, the convolution
+// block's ring of slices): taken from the OS directly and, from 256 KB on Linux, 2 MB aligned and
+// advised for transparent huge pages, so that first touching it costs a page fault per 2 MB
+// rather than per 4 KB (page faults are what the elaboration of a large frame spends most of its
+// time on). A host speed-up only: the contents are those of a zeroed std::vector.
+class HostBytes {
+ public:
+  HostBytes() = default;
+  explicit HostBytes(size_t bytes);
+  ~HostBytes();
+  HostBytes(HostBytes&& o) noexcept { swap(o); }
+  HostBytes& operator=(HostBytes&& o) noexcept {
+    swap(o);
+    return *this;
+  }
+  HostBytes(const HostBytes&) = delete;
+  HostBytes& operator=(const HostBytes&) = delete;
+  unsigned char* data() { return p_; }
+  const unsigned char* data() const { return p_; }
+  size_t size() const { return n_; }
+
+ private:
+  void swap(HostBytes& o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    std::swap(base_, o.base_);
+    std::swap(mapped_, o.mapped_);
+  }
+  unsigned char* p_ = nullptr;
+  size_t n_ = 0;
+  void* base_ = nullptr;  // what to give back, and its length (0: from calloc)
+  size_t mapped_ = 0;
+};
+
+// Zeroed host memory handed out in pieces from blocks of at least 2 MB (HostBytes): the tlm
+// level's arrays (the banks' words, the convolution block's buffers) share huge pages, so that a
+// small frame's first touch costs a page fault or two instead of one per 4 KB. A piece lives as
+// long as the arena.
+class HostArena {
+ public:
+  unsigned char* take(size_t bytes);  // 64-byte aligned
+
+ private:
+  std::vector<HostBytes> blocks_;
+  size_t used_ = 0;  // of the last block
+};
 
 // Per-beat word indices of a burst (a gather/scatter list). Mandatory for the bank when present:
 // beats = data_length / 2 entries.
@@ -40,9 +88,14 @@ class TlmBank : public sc_core::sc_module {
 
   tlm_utils::simple_target_socket<TlmBank> socket;
 
-  // word_bytes: 1 (voxels of up to 8 bits) or 2.
+  // word_bytes: 1 (voxels of up to 8 bits) or 2. words: where the bank keeps its words, zeroed
+  // memory of size_bytes(g, word_bytes) its owner keeps (the top holds every bank's in one
+  // block); null: the bank allocates its own.
   TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
-          int word_bytes = 2);
+          int word_bytes = 2, unsigned char* words = nullptr);
+  static size_t size_bytes(const Geometry& g, int word_bytes) {
+    return size_t(g.read_cycles()) * (word_bytes == 1 ? 1 : 2);
+  }
   static int word_bytes_for(int voxel_bits) { return voxel_bits <= 8 ? 1 : 2; }
 
   int bank() const { return n_; }
@@ -62,7 +115,8 @@ class TlmBank : public sc_core::sc_module {
   size_t burst_beats_ = 0;
   int wb_;
   size_t words_;
-  std::vector<unsigned char> mem_;  // V^3/N_p words, 0 until the host's load
+  HostBytes own_;                // the words when the bank allocates them
+  unsigned char* mem_ = nullptr;  // V^3/N_p words, 0 until the host's load
   uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
 };
 
