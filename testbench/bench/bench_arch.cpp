@@ -29,15 +29,17 @@ int main(int argc, char** argv) {
   std::string cmd;
   for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
   std::printf("ppconv_bench_arch: %s\nmachine: %u hardware threads\n", cmd.c_str(), std::thread::hardware_concurrency());
-  std::printf("scene: builtin:sphere256 (sphere, radial ramp) at size^3, yaw 30, lagrange2, parallel; simulation time\n"
-              "only (sc_start; elaboration, bank loading and the cross-check's golden-fixed run excluded)\n\n");
-  std::printf("%5s %4s %-13s %12s %10s %12s %12s %9s\n", "size", "N_p", "level", "cycles", "time s", "Mcycles/s",
-              "Msamples/s", "vs cycle");
+  std::printf("scene: builtin:sphere256 (sphere, radial ramp) at size^3, yaw 30, lagrange2, parallel\n"
+              "sim s: the simulation alone (sc_start) for tlm and cycle, the render for golden-fixed; the rates and the\n"
+              "first ratio use it. wall s: the whole level (elaboration, bank loading and, for cycle, the cross-check's\n"
+              "golden-fixed run included); the second ratio uses it.\n\n");
+  std::printf("%5s %4s %-13s %12s %9s %9s %10s %11s %10s %10s\n", "size", "N_p", "level", "cycles", "sim s", "wall s",
+              "Mcycles/s", "Msamples/s", "vs cycle", "(wall)");
   json rows = json::array();
   for (int size : sizes)
     for (int np : pipes) {
       const std::vector<std::string> sets = {"volume.size=" + std::to_string(size), "hardware.pipelines=" + std::to_string(np)};
-      double cycle_s = 0;
+      double cycle_s = 0, cycle_wall = 0;
       for (const char* level : {"golden-fixed", "cycle", "tlm"}) {
         const json r = in_child([&] {
           const Prepared p = prepare(load_scene("builtin:sphere256", sets));
@@ -46,16 +48,20 @@ int main(int argc, char** argv) {
           return json{{"size", size}, {"Np", np}, {"level", level}, {"cycles", run.cycles ? json(*run.cycles) : json(nullptr)},
                       {"time_s", sim}, {"wall_s", run.wall_s}, {"samples", run.samples}};
         });
-        const double t = r["time_s"];
-        if (std::string(level) == "cycle") cycle_s = t;
+        const double t = r["time_s"], wall = r["wall_s"];
+        if (std::string(level) == "cycle") cycle_s = t, cycle_wall = wall;
+        const bool tlm = std::string(level) == "tlm";
         const bool has_cycles = !r["cycles"].is_null();
         const double cycles = has_cycles ? r["cycles"].get<double>() : 0;
-        std::printf("%5d %4d %-13s %12s %10.3f %12s %12.2f %9s\n", size, np, level,
-                    has_cycles ? std::to_string(long(cycles)).c_str() : "-", t,
+        char ratio[32] = "", ratio_wall[32] = "";
+        if (tlm && t > 0 && wall > 0) {
+          std::snprintf(ratio, sizeof ratio, "%.1fx", cycle_s / t);
+          std::snprintf(ratio_wall, sizeof ratio_wall, "%.1fx", cycle_wall / wall);
+        }
+        std::printf("%5d %4d %-13s %12s %9.4f %9.4f %10s %11.2f %10s %10s\n", size, np, level,
+                    has_cycles ? std::to_string(long(cycles)).c_str() : "-", t, wall,
                     has_cycles ? std::to_string(cycles / t / 1e6).substr(0, 6).c_str() : "-",
-                    r["samples"].get<double>() / t / 1e6,
-                    std::string(level) == "tlm" && cycle_s > 0 ? (std::to_string(cycle_s / t).substr(0, 6) + "x").c_str()
-                                                               : "");
+                    r["samples"].get<double>() / t / 1e6, ratio, ratio_wall);
         std::fflush(stdout);
         rows.push_back(r);
       }

@@ -109,6 +109,7 @@ void register_tlm_level() {
                               {"golden_samples", gold.samples},
                               {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     r.extra["sc_reports"] = {{"errors", t.sc_errors}, {"warnings", t.sc_warnings}};
+    r.extra["simulation_s"] = t.simulate_s;  // sc_start alone, as the cycle level reports it
     if (!t.failure.empty())
       r.failure = "tlm: " + t.failure;
     else if (!exact)
