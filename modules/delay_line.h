@@ -18,7 +18,6 @@ class DelayLine {
   // One clock: *out = the element that entered length() cycles ago; the line takes `in`
   // (in and out are distinct registers).
   void step(const Element& in, Element* out) {
-    last_in_ = {in.id, in.valid};
     if (n_ == 0) {
       *out = in;
     } else {
@@ -27,23 +26,13 @@ class DelayLine {
       cell = in;
       if (++pos_ == n_) pos_ = 0;
     }
-    last_out_ = {out->id, out->valid};
   }
-  // The tags at the line's input and output in the last clock (its ports, for tag tracking:
-  // Table 3).
-  struct Tag {
-    int32_t id = -1;
-    bool valid = false;
-  };
-  const Tag& last_in() const { return last_in_; }
-  const Tag& last_out() const { return last_out_; }
   size_t bits(int value_bits) const { return buf_.size() * size_t(value_bits); }
 
  private:
   std::string name_;
   std::vector<Element> buf_;
   size_t n_ = 0, pos_ = 0;
-  Tag last_in_, last_out_;
 };
 
 }  // namespace ppconv::arch
