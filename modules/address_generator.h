@@ -27,6 +27,11 @@ class StreamRow {
     const int v = m - rot_;
     return v < 0 ? v + g_.V : v;
   }
+  // the row's terms: index = q + base() + ci() ri, s = (ri + c()) mod V, rot()
+  long base() const { return base_; }
+  long ci() const { return ci_; }
+  int c() const { return c_; }
+  int rot() const { return rot_; }
   int64_t index(int m) const {
     int v = vi(m);
     if (skew_fault_) v = v == 0 ? g_.V - 1 : v - 1;  // the skew mutation: one rotation step off

@@ -7,21 +7,13 @@
 
 namespace ppconv::arch {
 
-RowAddress::RowAddress(const Geometry& g)
-    : g_(g), coef_{0, long(g.cycles_per_row), long(g.V) * g.V / g.Np}, pipe_of_(size_t(g.Np)) {
+RowAddress::RowAddress(const Geometry& g) : g_(g), row_(g), pipe_of_(size_t(g.Np)) {
   for (int n = 0; n < g.Np; ++n) pipe_of_[size_t(n)] = g.bank_of_pipe(n);  // the mapping is its own inverse
-  ci_ = coef_[g.axis_obj[kI]];
   for (int b = 0; b < 31; ++b)
     if (g.Np == 1 << b) np_shift_ = b;
 }
 
-void RowAddress::row(int r, int k) {
-  const int rj = g_.real(r);
-  const int zk = g_.mirror_k ? mod(long(g_.N[kK]) - 1 - k, g_.V) : k;
-  base_ = coef_[g_.axis_obj[kJ]] * rj + coef_[g_.axis_obj[kK]] * zk;
-  c_ = rj + zk;  // in [0, 2V)
-  rot_ = g_.rot(r, k);
-}
+void RowAddress::row(int r, int k) { row_.start(r, k); }
 
 bool RowAddress::indices(int n, int64_t* index) const {
   const int V = g_.V, Np = g_.Np, Q = g_.cycles_per_row, d = g_.d;
@@ -29,14 +21,13 @@ bool RowAddress::indices(int n, int64_t* index) const {
   // s = (ri + rj + zk) mod V of bank n, word q = s / N_p. Along the row ri steps by d N_p and q
   // by d, both modulo the row (N_p divides V), so the index q + base + ci ri is linear in b with
   // step d (1 + ci N_p) but for two wraps: q's (by -d Q) and ri's (by -d ci V).
-  int vi = pipe_of_[size_t(n)] - rot_;
-  if (vi < 0) vi += V;
+  const int vi = row_.vi(pipe_of_[size_t(n)]);
   const int ri = d > 0 ? vi : V - 1 - vi;
-  int s = ri + c_;  // < 3V
-  while (s >= V) s -= V;
+  int s = ri + row_.c();  // < 2V
+  if (s >= V) s -= V;
   const int q = div_np(s);
-  const long ci = ci_;
-  int64_t v = q + base_ + ci * ri;
+  const long ci = row_.ci();
+  int64_t v = q + row_.base() + ci * ri;
   index[0] = v;
   // consecutive words: step 1 (d > 0, ci = 0: i is storage x, whose index has no ri term) and
   // no wrap of q inside the row (q starts at 0)

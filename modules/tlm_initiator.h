@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "modules/address_generator.h"
 #include "modules/arch.h"
 #include "modules/tlm_bank.h"
 
@@ -47,10 +48,8 @@ class RowAddress {
 
  private:
   const Geometry& g_;
-  long coef_[3];  // weights of storage x, y, z in equation 11
+  StreamRow row_;  // the row's terms of equation 11, as the cycle level's address generator has them
   std::vector<int> pipe_of_;
-  long base_ = 0, ci_ = 0;
-  int c_ = 0, rot_ = 0;
   int np_shift_ = -1;  // log2 N_p when N_p is a power of 2: x / N_p as a shift
   int div_np(int x) const { return np_shift_ >= 0 ? x >> np_shift_ : x / g_.Np; }
 };
