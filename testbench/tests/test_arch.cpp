@@ -175,6 +175,58 @@ TEST(SkewedMemory, EveryCyclesReadsHitDistinctBanksAndTheVolumeIsStoredOnce) {
   EXPECT_EQ(seen.size(), 6u);  // every principal axis, both slice orders
 }
 
+// Watches the address generator's requests: what a bank sees at clock edge c was sent at edge
+// c - 1, for stream cycle c - 1 - preamble.
+class RequestMonitor : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk{"clk"};
+  RequestMonitor(sc_core::sc_module_name n, arch::Top& top) : sc_module(n), top_(top) {
+    SC_HAS_PROCESS(RequestMonitor);
+    SC_METHOD(tick);
+    sensitive << clk.pos();
+    dont_initialize();
+  }
+  long checked = 0, wrong = 0, reads = 0;
+  std::string first;
+
+ private:
+  void tick() {
+    const arch::Geometry& g = top_.geo;
+    if (edge_++ == 0) return;
+    const long t = edge_ - 2 - g.preamble_cycles();
+    for (int p = 0; p < g.Np; ++p) {
+      const arch::BankRequest want = arch::address_of(g, t, p);
+      const int64_t got = top_.req[size_t(g.bank_of_pipe(p))].read();
+      ++checked;
+      reads += want.read;
+      if (got != (want.read ? want.index : -1) && wrong++ == 0)
+        first = "cycle " + std::to_string(t) + " pipe " + std::to_string(p) + ": got " + std::to_string(got);
+    }
+  }
+  arch::Top& top_;
+  long edge_ = 0;
+};
+
+TEST(AddressGenerator, EveryRequestIsTheIndexOfEquation11) {
+  // a mirrored view (d = -1, storage z reversed) with a preamble, N_p = 4, read through the drain
+  const json j = in_child([] {
+    const Prepared p = prepare(load_scene("builtin:sphere256", {"volume.size=[16,12,10]", "view.yaw=150",
+                                                                "view.pitch=-30", "hardware.pipelines=4"}));
+    arch::Top top("top", p);
+    RequestMonitor mon("monitor", top);
+    mon.clk(top.clk);
+    const long cycles = top.geo.preamble_cycles() + long(top.geo.read_cycles()) + 20;
+    sc_core::sc_start(sc_core::sc_time(p.cfg.memory_cycle_ns, sc_core::SC_NS) * double(cycles));
+    return json{{"checked", mon.checked}, {"wrong", mon.wrong}, {"first", mon.first}, {"reads", mon.reads},
+                {"expected_reads", top.geo.read_cycles() * uint64_t(top.geo.Np)}, {"d", top.geo.d},
+                {"preamble", top.geo.preamble_cycles()}};
+  });
+  EXPECT_EQ(j["wrong"], 0) << j["first"];
+  EXPECT_EQ(j["reads"], j["expected_reads"]) << "the whole frame was watched";
+  EXPECT_EQ(j["d"], -1) << "the view is mirrored";
+  EXPECT_GT(j["preamble"].get<long>(), 0);
+}
+
 TEST(Ring, LateralLinksBindOnlyTheTwoNeighbours) {
   const json j = in_child([] {
     const Prepared p = prepare(load_scene("builtin:sphere256", {"volume.size=16", "hardware.pipelines=8"}));
