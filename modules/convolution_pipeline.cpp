@@ -37,8 +37,7 @@ void ConvolutionPipeline::tick() {
   groups_[kK]->step(groups_[kJ]->output(), in.group(kK), out.group(kK));
   groups_[kJ]->step(groups_[kI]->output(), in.group(kJ), out.group(kJ));
   // The own voxel with its sheared position (the coordinates the address generator used).
-  Element& own = own_;
-  own = Element{};
+  Element own;
   if (running_) {
     // the shear block's counters (slice, row, cycle in the row) step like the address generator's
     own.live = true;

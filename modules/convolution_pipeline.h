@@ -47,7 +47,6 @@ class ConvolutionPipeline : public sc_core::sc_module {
   long read_cycles_ = 0;  // V^3/N_p
   long t_ = 0;
   int k_ = 0, row_ = 0, g_ = 0, rot_ = 0;
-  Element own_;  // the own voxel entering the i group
 };
 
 }  // namespace ppconv::arch

@@ -573,21 +573,23 @@ void TlmTop::load(const Volume& vol) {
   }
 }
 
-uint16_t TlmTop::peek(int bank_n, long index) {
-  uint16_t v = 0;
-  unsigned char b[2] = {0, 0};
+// One word over bank n's debug port: a READ into b or a WRITE from it.
+void TlmTop::debug_word(int bank_n, long index, tlm::tlm_command cmd, unsigned char* b, const char* what) {
   tlm::tlm_generic_payload t;
-  t.set_command(tlm::TLM_READ_COMMAND);
+  t.set_command(cmd);
   t.set_address(uint64_t(index) * unsigned(word_bytes));
   t.set_data_ptr(b);
   t.set_data_length(unsigned(word_bytes));
   t.set_streaming_width(unsigned(word_bytes));
   if (bank.at(size_t(bank_n)).socket.get_base_export()->transport_dbg(t) != unsigned(word_bytes))
-    SC_REPORT_ERROR("ppconv/tlm/top", "peek out of range");
-  if (word_bytes == 1)
-    v = b[0];
-  else
-    std::memcpy(&v, b, 2);
+    SC_REPORT_ERROR("ppconv/tlm/top", what);
+}
+
+uint16_t TlmTop::peek(int bank_n, long index) {
+  unsigned char b[2] = {0, 0};
+  debug_word(bank_n, index, tlm::TLM_READ_COMMAND, b, "peek out of range");
+  uint16_t v = b[0];
+  if (word_bytes != 1) std::memcpy(&v, b, 2);
   return v;
 }
 
@@ -597,14 +599,7 @@ void TlmTop::poke(int bank_n, long index, uint16_t value) {
     b[0] = static_cast<unsigned char>(value);
   else
     std::memcpy(b, &value, 2);
-  tlm::tlm_generic_payload t;
-  t.set_command(tlm::TLM_WRITE_COMMAND);
-  t.set_address(uint64_t(index) * unsigned(word_bytes));
-  t.set_data_ptr(b);
-  t.set_data_length(unsigned(word_bytes));
-  t.set_streaming_width(unsigned(word_bytes));
-  if (bank.at(size_t(bank_n)).socket.get_base_export()->transport_dbg(t) != unsigned(word_bytes))
-    SC_REPORT_ERROR("ppconv/tlm/top", "poke out of range");
+  debug_word(bank_n, index, tlm::TLM_WRITE_COMMAND, b, "poke out of range");
 }
 
 }  // namespace ppconv::arch

@@ -223,6 +223,7 @@ class TlmTop : public sc_core::sc_module {
   uint64_t loaded_bytes() const { return loaded_bytes_; }
 
  private:
+  void debug_word(int bank_n, long index, tlm::tlm_command cmd, unsigned char* b, const char* what);
   uint64_t loaded_bytes_ = 0;
 };
 
