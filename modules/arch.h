@@ -28,7 +28,7 @@
 
 #include "golden/dda.h"
 #include "golden/view.h"
-#include "scene/config.h"
+#include "levels/config.h"
 
 namespace ppconv::arch {
 

@@ -137,7 +137,7 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
       fz_(p.fz),
       cfg_(p.cfg),
       tm_(memory_cycle),
-      comp_(p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h),
+      comp_(p.cfg.fmt, p.transfer, p.fz.base_w, p.fz.base_h),
       Ni_(p.fz.Ni),
       Nj_(p.fz.Nj),
       Nk_(p.fz.Nk),
@@ -191,7 +191,7 @@ TlmConvolution::TlmConvolution(sc_core::sc_module_name name, const Geometry& g, 
   const Formats& fm = p.cfg.fmt;
   lut_shift_ = fm.voxel_bits - fm.lut_index();
   const int lut_n = 1 << fm.lut_index();
-  FixedCompositor probe(fm, p.scene.transfer, lut_n, 1);
+  FixedCompositor probe(fm, p.transfer, lut_n, 1);
   no_op_.assign(size_t(lut_n), 0);
   for (int n = 0; n < lut_n; ++n) {
     probe.composite(n, 0, n << lut_shift_);

@@ -41,7 +41,7 @@
 #include "modules/arch.h"
 #include "modules/tlm_bank.h"
 #include "modules/tlm_initiator.h"
-#include "render.h"
+#include "levels/job.h"
 
 namespace ppconv::arch {
 

@@ -6,7 +6,7 @@ namespace ppconv::arch {
 
 static void check_taps(const Prepared& p) {
   if (p.cfg.M > kMaxLateral)
-    throw InputError(p.scene.file, p.cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
+    throw InputError(p.source, p.cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
                      "M = " + std::to_string(p.cfg.M) + " exceeds the cycle level's " + std::to_string(kMaxLateral) + " taps");
 }
 
@@ -17,7 +17,7 @@ Top::Top(sc_core::sc_module_name name, const Prepared& p, TableMode table, const
       shear((geo.mutation = mutation, std::make_unique<ShearDDA>(geo, p.cfg, p.fz))),
       address_generator(std::make_unique<AddressGenerator>("address_generator", geo)),
       core(std::make_unique<ComputeCore>("core", geo, *shear, p.cfg.fmt, table)),
-      compositor(std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.scene.transfer, p.fz.base_w, p.fz.base_h,
+      compositor(std::make_unique<Compositor>("compositor", geo, p.cfg.fmt, p.transfer, p.fz.base_w, p.fz.base_h,
                                               !table.on)),
       pipe(core->pipe),
       deskew(core->deskew) {

@@ -14,7 +14,9 @@
 #include "modules/compute_core.h"
 #include "modules/memory_bank.h"
 #include "modules/shear_dda.h"
-#include "render.h"
+#include <nlohmann/json.hpp>
+
+#include "levels/job.h"
 
 namespace ppconv::arch {
 

@@ -26,7 +26,7 @@ float trilinear(const Volume& v, double x, double y, double z) {
 
 }  // namespace
 
-Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderSpec& opts,
+Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderOptions& opts,
               int width, int height, uint64_t* samples_out, int threads) {
   Image out(width, height);
   const ClassTable ctab = ClassTable::build(tf, vol.max_value());

@@ -13,8 +13,8 @@
 #include "golden/transfer.h"
 #include "golden/view.h"
 #include "golden/volume.h"
-#include "scene/config.h"
-#include "scene/scene.h"
+#include "golden/format.h"
+#include "golden/options.h"
 
 namespace ppconv {
 
@@ -25,7 +25,7 @@ struct ShearWarpResult {
 
 // threads = 0: all hardware threads.
 ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, const Kernel& kernel,
-                                const TransferFunction& tf, const RenderSpec& opts, int threads = 0);
+                                const TransferFunction& tf, const RenderOptions& opts, int threads = 0);
 
 // Observer of golden-fixed's enabled samples in slot order (used by cross-checks of later
 // levels): sheared slot (i, j, k), base-plane ray (u, w), sample scalar s.
@@ -34,7 +34,7 @@ struct FixedSampleSink {
   virtual void sample(int i, int j, int k, int u, int w, int s) = 0;
 };
 
-ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Config& cfg,
+ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kernel, const Formats& fm,
                                 const TransferFunction& tf, FixedSampleSink* sink = nullptr);
 
 // The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
@@ -43,7 +43,7 @@ Image warp_to_final(const Image& base, const Factorization& fz, int width, int h
 // Sample-order ray caster (SPEC 2.5): one ray per final pixel (or s x s supersampled), samples
 // on the planes of the principal axis (the slices' spacing), trilinear interpolation,
 // post-classification; opts.raycast_mipmap selects a mip level by the ray footprint.
-Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderSpec& opts,
+Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderOptions& opts,
               int width, int height, uint64_t* samples = nullptr, int threads = 0);
 
 }  // namespace ppconv

@@ -8,10 +8,8 @@
 
 namespace ppconv {
 
-ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Config& cfg,
+ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kr, const Formats& fm,
                                 const TransferFunction& tf, FixedSampleSink* sink) {
-  const Formats& fm = cfg.fmt;
-  const Kernel& kr = cfg.kernel;
   const int M = kr.M, off = kr.first_tap_offset();
   const int Ni = fz.Ni, Nj = fz.Nj, Nk = fz.Nk;
   const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;

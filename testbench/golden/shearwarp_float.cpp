@@ -219,7 +219,7 @@ struct Band {
   }
 };
 
-float correction_exponent(const Factorization& fz, const RenderSpec& opts) {
+float correction_exponent(const Factorization& fz, const RenderOptions& opts) {
   if (!opts.opacity_correction) return 1.0f;
   // Path length of a ray through one slice (slice spacing 1), from the shear at the volume
   // centre: sqrt(1 + s_i^2 + s_j^2).
@@ -235,7 +235,7 @@ float correction_exponent(const Factorization& fz, const RenderSpec& opts) {
 }  // namespace
 
 ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, const Kernel& kernel,
-                                const TransferFunction& tf, const RenderSpec& opts, int threads) {
+                                const TransferFunction& tf, const RenderOptions& opts, int threads) {
   ShearWarpResult res;
   res.baseplane = Image(fz.base_w, fz.base_h);
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());

@@ -11,9 +11,9 @@
 
 #include "modules/address_generator.h"
 #include "modules/top.h"
-#include "render.h"
-#include "sim/cycle_level.h"
-#include "sim/tables.h"
+#include "frontend/render.h"
+#include "levels/cycle_level.h"
+#include "levels/tables.h"
 
 using namespace ppconv;
 using nlohmann::json;

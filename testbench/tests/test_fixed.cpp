@@ -8,7 +8,7 @@
 
 #include "golden/dda.h"
 #include "golden/shearwarp.h"
-#include "render.h"
+#include "frontend/render.h"
 
 using namespace ppconv;
 
@@ -80,7 +80,7 @@ Outcome run(const std::string& kernel, bool persp, const std::vector<std::string
   sets.insert(sets.end(), fmt.begin(), fmt.end());
   const Prepared p = prepare(load_scene("builtin:sphere256", sets));
   Collect c;
-  shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer, &c);
+  shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, &c);
   Outcome o;
   o.bound = derived_bound(p.cfg);
   o.samples = c.v.size();
@@ -138,7 +138,7 @@ TEST(FixedAgainstExact, SixteenBitVoxelsKeepTheirRange) {
   p.volume.bits = 16;
   p.cfg.fmt.voxel_bits = 16;
   Collect c;
-  shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer, &c);
+  shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, &c);
   double max_err = 0;
   for (const auto& s : c.v) {
     int si, sj;

@@ -18,9 +18,9 @@
 #include "golden/error.h"
 #include "golden/format.h"
 #include "golden/kernel.h"
-#include "render.h"
-#include "scene/config.h"
-#include "scene/scene.h"
+#include "frontend/render.h"
+#include "levels/config.h"
+#include "frontend/scene.h"
 
 using namespace ppconv;
 namespace fs = std::filesystem;
@@ -749,7 +749,7 @@ TEST(SceneBuiltins, HaveUniqueNamesAndOneLineDescriptions) {
   std::set<std::string> names;
   for (const auto& b : builtin_scenes()) {
     EXPECT_TRUE(names.insert(b.name).second) << "duplicate " << b.name;
-    const std::string desc = b.description;
+    const std::string desc = builtin_description(b);
     EXPECT_FALSE(desc.empty()) << b.name;
     EXPECT_EQ(desc.find('\n'), std::string::npos) << b.name;
     EXPECT_EQ(std::string(b.name).find(' '), std::string::npos) << b.name;
@@ -762,7 +762,7 @@ TEST(SceneBuiltins, EveryOneParses) {
     Scene s;
     ASSERT_NO_THROW(s = load_scene(std::string("builtin:") + b.name));
     EXPECT_EQ(s.file, std::string("builtin:") + b.name);
-    EXPECT_EQ(s.description, b.description);  // from the list when the TOML has none
+    EXPECT_FALSE(s.description.empty());  // every scene file says what it is
   }
 }
 

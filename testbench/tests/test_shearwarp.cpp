@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "golden/shearwarp.h"
-#include "render.h"
+#include "frontend/render.h"
 
 using namespace ppconv;
 
@@ -23,12 +23,12 @@ Prepared smooth_scene(bool perspective, const std::string& kernel, double yaw = 
 double psnr(const Image& a, const Image& b) { return compare_images(a, b).psnr_db; }
 
 Image render_float(const Prepared& p, int threads = 0) {
-  auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.scene.transfer, p.scene.render, threads);
-  return warp_to_final(r.baseplane, p.fz, p.scene.view.image_w, p.scene.view.image_h);
+  auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render, threads);
+  return warp_to_final(r.baseplane, p.fz, p.view.image_w, p.view.image_h);
 }
 
 Image render_ray(const Prepared& p) {
-  return raycast(p.volume, p.fz, p.scene.transfer, p.scene.render, p.scene.view.image_w, p.scene.view.image_h);
+  return raycast(p.volume, p.fz, p.transfer, p.render, p.view.image_w, p.view.image_h);
 }
 
 }  // namespace
@@ -72,22 +72,22 @@ TEST(ShearWarpAgainstRayCaster, BoundRejectsAWrongView) {
 TEST(ShearWarp, ParallelProjectionSamplesEveryVoxelExactlyOnce) {
   for (const char* k : {"nearest", "lagrange2", "lagrange3"}) {
     const Prepared p = smooth_scene(false, k);
-    const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.scene.transfer, p.scene.render);
+    const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
     EXPECT_EQ(r.samples, p.volume.voxels()) << k;
-    const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+    const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
     EXPECT_EQ(f.samples, p.volume.voxels()) << k;
   }
 }
 
 TEST(ShearWarp, PerspectiveDisablesTheVoxelsNoRayMeets) {
   const Prepared p = smooth_scene(true, "lagrange3");
-  const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.scene.transfer, p.scene.render);
+  const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
   // Slice k is met by about (N / sigma(k))^2 rays: sum over k of N_i N_j / sigma(k)^2.
   double expect = 0;
   for (int k = 0; k < p.fz.Nk; ++k) expect += double(p.fz.Ni) * p.fz.Nj / (p.fz.sigma(k) * p.fz.sigma(k));
   EXPECT_LT(r.samples, p.volume.voxels());
   EXPECT_NEAR(double(r.samples), expect, 0.03 * expect);
-  const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+  const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
   EXPECT_NEAR(double(f.samples), double(r.samples), 1e-3 * r.samples);
 }
 
@@ -108,7 +108,7 @@ TEST(ShearWarp, NearTransparentDataOver1024SlicesMatchesTheClosedForm) {
   ASSERT_EQ(p.fz.Nk, 1024);
   const double expect = 1 - std::pow(1 - 0.002, 1024);
   const auto fl = shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render);
-  const auto fx = shearwarp_fixed(p.volume, p.fz, p.cfg, s.transfer);
+  const auto fx = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
   const int u = p.fz.base_w / 2, w = p.fz.base_h / 2;
   EXPECT_NEAR(fl.baseplane.at(u, w)[3], expect, 1e-4);
   // Fixed: alpha 0.002 is 8.19 in Q1.12 and rounds to 8 (error 0.023 relative); each of the
@@ -149,10 +149,9 @@ TEST(Figure11, BoxKernelAliasesLessThanNearestOnTheOpaqueCheckerboard) {
   const std::vector<std::string> small = {"view.image=[128,128]"};
   Prepared b = prepare(load_scene("builtin:fig11b", small));
   Prepared c = prepare(load_scene("builtin:fig11c", small));
-  Scene ref_scene = b.scene;
-  ref_scene.render.raycast_supersample = 4;
-  ref_scene.render.raycast_mipmap = 1;
-  const Prepared ref = prepare(ref_scene);
+  Prepared ref = b;
+  ref.render.raycast_supersample = 4;
+  ref.render.raycast_mipmap = 1;
   const Image reference = render_ray(ref);
   const double nearest_db = psnr(render_float(b), reference), box_db = psnr(render_float(c), reference);
   std::cout << "Fig. 11(b) nearest: " << nearest_db << " dB, Fig. 11(c) box: " << box_db

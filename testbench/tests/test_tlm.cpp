@@ -14,10 +14,10 @@
 #include "golden/shearwarp.h"
 #include "modules/tlm_initiator.h"
 #include "modules/tlm_top.h"
-#include "render.h"
-#include "sim/cycle_level.h"
-#include "sim/tables.h"
-#include "sim/tlm_level.h"
+#include "frontend/render.h"
+#include "levels/cycle_level.h"
+#include "levels/tables.h"
+#include "levels/tlm_level.h"
 
 using namespace ppconv;
 using nlohmann::json;
@@ -57,7 +57,7 @@ json tlm_vs_golden(const std::string& scene, const std::vector<std::string>& set
     Prepared p = prepare(load_scene(scene, sets));
     if (tweak) tweak(p);
     const TlmResult t = run_tlm_level(p, opt);
-    const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+    const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
     const ImageError e = compare_images(t.baseplane, gold.baseplane);
     const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
     json j = tlm_result_json(t);
@@ -236,7 +236,7 @@ TEST(TlmHostThreads, OneOrTwoThreadsGiveTheSameBits) {
       runs.push_back(in_child([&] {
         const Prepared p = prepare(load_scene("builtin:sphere256", sets));
         const TlmResult t = run_tlm_level(p, o);
-        const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+        const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
         // every pixel's bits
         uint64_t h = 1469598103934665603ull;
         for (const auto& px : t.baseplane.px)
@@ -363,7 +363,7 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
         if (bits == 16) sixteen_bits(p);
         const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
         // a voxel that shows in golden-fixed's image when changed to a value far from its own
-        const auto clean = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+        const auto clean = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
         const int vmax = p.volume.max_value();
         int xyz[3] = {0, 0, 0};
         uint16_t now = 0;
@@ -375,7 +375,7 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
           const uint16_t old = v;
           now = uint16_t(old > vmax / 2 ? 0 : vmax);
           v = now;
-          dirty = shearwarp_fixed(p.volume, p.fz, p.cfg, p.scene.transfer);
+          dirty = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
           v = old;
           effect = compare_images(clean.baseplane, dirty.baseplane).max_abs;
         }
@@ -411,7 +411,6 @@ TEST(TlmBanks, PlainBurstsAndGathers) {
 // The front door: the registered level fills the report's fields.
 TEST(TlmLevel, RegisteredWithTheFrontDoor) {
   const json j = in_child([] {
-    register_tlm_level();
     const Prepared p = prepare(load_scene("builtin:sphere256", {"volume.name=blobs", "volume.size=16"}));
     const RenderRun r = render_level(p, "tlm", false, 1);
     const json rep = make_report(p, r);

@@ -63,7 +63,7 @@
 #include <string>
 #include <vector>
 
-#include "render.h"
+#include "frontend/render.h"
 #include "volpack/volpack_ref.h"
 
 namespace ppconv {
@@ -124,7 +124,7 @@ const ViewRenders& renders(const ViewCase& v) {
   const Prepared pre = prepare_brain(v.yaw, v.pitch, true);
   r.axis = "xyz"[post.fz.axis_k];
   r.mirrored = post.fz.mirror_k;
-  r.volpack = volpack_render(post.volume, post.scene.transfer, post.scene.view, VolpackPath::raw).image;
+  r.volpack = volpack_render(post.volume, post.transfer, post.view, VolpackPath::raw).image;
   r.post = golden_float(post);
   r.pre = golden_float(pre);
   return cache.emplace(std::make_pair(v.yaw, v.pitch), std::move(r)).first->second;
@@ -200,8 +200,8 @@ TEST(Volpack, WrongViewFails) {
 // (max |error| 0) for every view here; one 8-bit step is allowed.
 TEST(Volpack, RawAndClassifiedPathsAgree) {
   const Prepared p = prepare_brain(kViews[0].yaw, kViews[0].pitch, false);
-  const auto raw = volpack_render(p.volume, p.scene.transfer, p.scene.view, VolpackPath::raw);
-  const auto cls = volpack_render(p.volume, p.scene.transfer, p.scene.view, VolpackPath::classified);
+  const auto raw = volpack_render(p.volume, p.transfer, p.view, VolpackPath::raw);
+  const auto cls = volpack_render(p.volume, p.transfer, p.view, VolpackPath::classified);
   const ImageError e = compare_images(raw.image, cls.image);
   record("max_abs_raw_vs_classified", e.max_abs);
   EXPECT_LE(e.max_abs, 1.0 / 255 + 1e-6);

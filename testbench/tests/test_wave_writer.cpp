@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "fstapi.h"
-#include "wave_writer.h"
+#include "support/wave_writer.h"
 
 using namespace ppconv;
 namespace fs = std::filesystem;

@@ -1,0 +1,209 @@
+// ppconv — command line. Exit status: 0 success, 1 a check failed (compare above --max-rmse),
+// 2 bad input (one line naming the file and the field), 3 internal error.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <iostream>
+
+#include "golden/error.h"
+#include "frontend/image_io.h"
+#include "frontend/render.h"
+#include "levels/tables.h"
+
+namespace {
+
+int cmd_render(const std::string& scene_arg, std::string level, const std::string& out,
+               const std::vector<std::string>& sets, int threads, bool quiet, const ppconv::CycleOptions& copt) {
+  using namespace ppconv;
+  const Scene scene = load_scene(scene_arg, sets);
+  const bool from_scene = level.empty();
+  if (from_scene) level = scene.render.level;
+  bool known = false;
+  for (const auto& l : available_levels()) known |= l == level;
+  if (!known) {
+    std::string list;
+    for (const auto& l : available_levels()) list += (list.empty() ? "" : ", ") + l;
+    throw InputError(scene.file, from_scene ? "render.level" : "--level",
+                     "level '" + level + "' is not available (this build has " + list + ")");
+  }
+  // Progress goes to stderr only once the input is known good: a bad input stays one line.
+  const Prepared p = prepare(scene);
+  if (!quiet)
+    std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
+                 p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
+  LevelOptions lo;
+  lo.compare = true;
+  lo.threads = threads;
+  lo.cycle = copt;
+  const RenderRun r = render_level(p, level, lo);
+  write_outputs(p, r, out);
+  if (r.failure) {
+    std::printf("FAIL: %s\n", r.failure->c_str());
+    return 1;
+  }
+  if (!quiet) {
+    std::printf("level         %s\n", level.c_str());
+    std::printf("scene         %s\n", scene.file.c_str());
+    std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
+                p.fz.perspective ? "perspective" : "parallel");
+    if (r.cycles) {
+      const double rate = r.extra.contains("simulated_cycles_per_s") ? r.extra["simulated_cycles_per_s"].get<double>()
+                          : r.wall_s > 0                            ? *r.cycles / r.wall_s
+                                                                    : 0.0;
+      std::printf("cycles        %ld (%.2f M cycles/s simulated)\n", *r.cycles, rate / 1e6);
+    }
+    std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
+                r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
+    if (r.extra.contains("waves"))
+      std::printf("waves         %s (%s signals)\n  open with:   %s\n", r.extra["waves"]["dump"].get<std::string>().c_str(),
+                  std::to_string(r.extra["waves"]["signals"].get<uint64_t>()).c_str(),
+                  r.extra["waves"]["command"].get<std::string>().c_str());
+    if (r.vs_float)
+      std::printf("vs golden-float  max_abs %.3g  rmse %.3g  psnr %s dB\n", r.vs_float->max_abs, r.vs_float->rmse,
+                  std::isfinite(r.vs_float->psnr_db) ? std::to_string(r.vs_float->psnr_db).c_str() : "inf");
+    std::printf("outputs       %s/{final.exr,baseplane.exr,final.png,report.json}\n", out.c_str());
+  }
+  return 0;
+}
+
+int cmd_compare(const std::string& a, const std::string& b, double max_rmse, bool json) {
+  using namespace ppconv;
+  const Image A = read_exr(a), B = read_exr(b);
+  if (A.width != B.width || A.height != B.height)
+    throw InputError(b, "image", "size " + std::to_string(B.width) + "x" + std::to_string(B.height) + " differs from " +
+                                     a + " (" + std::to_string(A.width) + "x" + std::to_string(A.height) + ")");
+  const ImageError e = compare_images(A, B);
+  if (json) {
+    nlohmann::json j = {{"max_abs", e.max_abs}, {"rmse", e.rmse},
+                        {"psnr_db", std::isfinite(e.psnr_db) ? nlohmann::json(e.psnr_db) : nlohmann::json(nullptr)}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("max_abs %.6g\nrmse    %.6g\npsnr_db %s\n", e.max_abs, e.rmse,
+                std::isfinite(e.psnr_db) ? std::to_string(e.psnr_db).c_str() : "inf");
+  }
+  if (max_rmse >= 0 && e.rmse > max_rmse) {
+    if (!json) std::printf("FAIL: rmse %.6g > --max-rmse %.6g\n", e.rmse, max_rmse);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ppconv: a hardware model of the parallel pipeline convolution for perspective shear-warp volume "
+               "rendering (Ogata, Pfister, Lauer, Dohi, 2000)"};
+  app.require_subcommand(1);
+
+  auto* render = app.add_subcommand("render", "Render a scene at a model level; writes final.exr, baseplane.exr, "
+                                              "final.png and report.json");
+  std::string scene, level, out = "out";
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+  render->add_option("SCENE", scene, "scene file (TOML) or builtin:NAME (see `ppconv scenes`)")->required();
+  render->add_option("--level", level,
+                     "model level: golden-float, golden-fixed, raycast, tlm, cycle (default: the scene's "
+                     "render.level, golden-float)");
+  render->add_option("--out", out, "output folder (created if missing)")->capture_default_str();
+  render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
+  render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
+  render->add_flag("--quiet", quiet, "no progress or summary");
+  std::string waves, waves_scope, waves_window;
+  render->add_option("--waves", waves, "cycle level: dump waves to FILE.fst (or .vcd), with FILE.gtkw beside it");
+  render->add_option("--waves-scope", waves_scope,
+                     "comma-separated name prefixes to dump, e.g. top.pipe[1] or top.pipe[0].i_group,top.address_generator "
+                     "(default: everything)");
+  render->add_option("--waves-window", waves_window, "FIRST:LAST cycles to dump (default: the whole frame)");
+
+  auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
+
+  auto* compare = app.add_subcommand("compare", "Compare two OpenEXR images: max abs error, RMSE, PSNR");
+  std::string ia, ib;
+  double max_rmse = -1;
+  bool json = false;
+  compare->add_option("A", ia, "first image (.exr)")->required();
+  compare->add_option("B", ib, "second image (.exr)")->required();
+  compare->add_option("--max-rmse", max_rmse, "exit 1 when the RMSE is above this");
+  compare->add_flag("--json", json, "print a JSON object {max_abs, rmse, psnr_db}");
+
+  auto* table = app.add_subcommand("table", "Reproduce the paper's Table N (1-4) from simulation");
+  int table_n = 0, tV = 0, tNp = 0;
+  double tm = 8.0;
+  bool table_json = false;
+  table->add_option("N", table_n, "table number: 1, 2, 3 or 4")->required()->check(CLI::Range(1, 4));
+  table->add_flag("--json", table_json, "print JSON (SPEC section 7 shapes)");
+  table->add_option("--V", tV, "Table 3: measure one configuration (with --Np)");
+  table->add_option("--Np", tNp, "Table 3: measure one configuration (with --V)");
+  table->add_option("--memory-cycle-ns", tm, "Table 4: T_m")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "ppconv: error: %s (see --help)\n", e.what());
+    return 2;
+  }
+  try {
+    ppconv::CycleOptions copt;
+    if (*render && !waves.empty()) {
+      copt.waves.path = waves;
+      const auto ext = std::filesystem::path(waves).extension().string();
+      if (ext != ".fst" && ext != ".vcd") throw ppconv::InputError(waves, "--waves", "the dump must be a .fst or .vcd file");
+      std::stringstream ss(waves_scope);
+      for (std::string item; std::getline(ss, item, ',');)
+        if (!item.empty()) copt.waves.scopes.push_back(item);
+      if (!waves_window.empty()) {
+        const auto colon = waves_window.find(':');
+        char* end = nullptr;
+        const std::string a = waves_window.substr(0, colon), b = colon == std::string::npos ? "" : waves_window.substr(colon + 1);
+        const unsigned long long first = std::strtoull(a.c_str(), &end, 10);
+        const bool ok_a = !a.empty() && *end == 0;
+        const unsigned long long last = std::strtoull(b.c_str(), &end, 10);
+        const bool ok_b = !b.empty() && *end == 0;
+        if (colon == std::string::npos || !ok_a || !ok_b || last < first)
+          throw ppconv::InputError(waves_window, "--waves-window", "expects FIRST:LAST cycles with FIRST <= LAST");
+        copt.waves.first = first;
+        copt.waves.last = last;
+      }
+    } else if (*render && (!waves_scope.empty() || !waves_window.empty())) {
+      throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
+    }
+    copt.progress = !quiet;
+    if (*render) {
+      if (!waves.empty() && !level.empty() && level != "cycle")
+        throw ppconv::InputError(waves, "--waves", "waves come from the cycle level (--level cycle)");
+      if (!waves.empty()) level = level.empty() ? "cycle" : level;
+      return cmd_render(scene, level, out, sets, threads, quiet, copt);
+    }
+    if (*scenes) {
+      for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, ppconv::builtin_description(s).c_str());
+      return 0;
+    }
+    if (*compare) return cmd_compare(ia, ib, max_rmse, json);
+    if (*table) {
+      if ((tV > 0) != (tNp > 0)) throw ppconv::InputError("--V", "--Np", "Table 3 needs both --V and --Np");
+      if (!(tm > 0) || !std::isfinite(tm) || tm > 1e6)
+        throw ppconv::InputError("--memory-cycle-ns", "--memory-cycle-ns", "must be a positive number of ns");
+      if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024))
+        throw ppconv::InputError("--V", "--Np", "N_p must divide V (V <= 1024)");
+      nlohmann::json t = table_n == 1   ? ppconv::table1()
+                         : table_n == 2 ? ppconv::table2()
+                         : table_n == 3 ? ppconv::table3(tV, tNp)
+                                        : ppconv::table4(tm);
+      if (table_json) std::printf("%s\n", t.dump(1).c_str());
+      else std::printf("%s", ppconv::format_table(table_n, t).c_str());
+      return 0;
+    }
+  } catch (const ppconv::InputError& e) {
+    std::fprintf(stderr, "ppconv: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ppconv: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,112 @@
+#include "frontend/render.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "golden/error.h"
+#include "frontend/image_io.h"
+#include "support/atomic_file.h"
+
+namespace ppconv {
+
+Prepared prepare(const Scene& scene) {
+  Prepared p;
+  p.source = scene.file;
+  p.description = scene.description;
+  p.transfer = scene.transfer;
+  p.view = scene.view;
+  p.render = scene.render;
+  p.volume = load_scene_volume(scene);
+  const auto& d = p.volume.dims;
+  // M may depend on sigma_max (aa- kernels), and the cell anchor phi on M's parity.
+  Factorization first = factorize(scene.view, d, -0.5, scene.file);
+  Kernel k = scene.kernel;
+  k.M = kernel_taps(k.kind, k.width, first.sigma_max());
+  if (k.M > 32)
+    throw InputError(scene.file, "kernel.name",
+                     "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
+  p.fz = factorize(scene.view, d, k.phi(), scene.file);
+  p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
+                    scene.file, scene.hardware.V);
+  return p;
+}
+
+nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
+  using nlohmann::json;
+  const auto& c = p.cfg;
+  const auto& f = c.fmt;
+  json j;
+  j["level"] = r.level;
+  j["scene"] = p.source;
+  j["description"] = p.description;
+  j["config"] = {
+      {"dims", c.dims},
+      {"V", c.V},
+      {"Np", c.Np},
+      {"M", c.M},
+      {"kernel", to_string(c.kernel.kind)},
+      {"projection", p.fz.perspective ? "perspective" : "parallel"},
+      {"principal_axis", std::string(1, "xyz"[p.fz.axis_k])},
+      {"mirrored", p.fz.mirror_k},
+      {"sigma_max", p.fz.sigma_max()},
+      {"baseplane", {p.fz.base_w, p.fz.base_h}},
+      {"image", {p.view.image_w, p.view.image_h}},
+      {"memory_cycle_ns", c.memory_cycle_ns},
+      {"delays", {{"j_delay", c.j_delay()}, {"k_delay", c.k_delay()}, {"left_folding_delay", c.left_folding_delay()},
+                  {"folding_delay", c.folding_delay()}}},
+      {"formats",
+       {{"voxel_bits", f.voxel_bits}, {"weight_frac_bits", f.weight_frac_bits}, {"phase_bits", f.phase_bits},
+        {"guard_bits", f.guard_bits}, {"dda_frac_bits", f.dda_frac_bits}, {"lut_bits", f.lut_bits},
+        {"lut_index_bits", f.lut_index()}, {"color_bits", f.color_bits}, {"alpha_bits", f.alpha_bits},
+        {"stage_bits", f.stage_bits()}, {"rounding", to_string(f.rounding)},
+        {"saturation", f.saturate ? "saturate" : "wrap"}}},
+  };
+  // What the architecture elaborated from this scene would hold (Table 3 depths; the cycle
+  // and tlm levels report the counts of their elaborated modules instead).
+  const uint64_t V = uint64_t(c.V), Np = uint64_t(c.Np), M = uint64_t(c.M), SB = uint64_t(f.stage_bits());
+  j["resources"] = {
+      {"source", "formula"},
+      {"multipliers", 3 * M * Np},
+      {"adders", 3 * M * Np},
+      {"delay_line_bits", Np * (M > 0 ? M - 1 : 0) * (V / Np + V * V / Np) * SB},
+      {"bank_words", V * V * V / Np},
+      {"banks", Np},
+  };
+  j["cycles"] = r.cycles ? json(*r.cycles) : json(nullptr);
+  j["frame_cycles_budget"] = c.frame_reads();
+  j["wall_s"] = r.wall_s;
+  j["cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
+  j["samples"] = r.samples;
+  j["samples_per_s"] = r.wall_s > 0 ? double(r.samples) / r.wall_s : 0.0;
+  j["peak_rss_bytes"] = peak_rss_bytes();
+  if (r.vs_float) {
+    j["error_vs_golden_float"] = {{"max_abs", r.vs_float->max_abs},
+                                  {"rmse", r.vs_float->rmse},
+                                  {"psnr_db", std::isfinite(r.vs_float->psnr_db) ? json(r.vs_float->psnr_db) : json(nullptr)}};
+  } else {
+    j["error_vs_golden_float"] = nullptr;
+  }
+  for (auto& [k, v] : r.extra.items()) j[k] = v;
+  if (r.failure) j["failure"] = *r.failure;
+  return j;
+}
+
+void write_outputs(const Prepared& p, const RenderRun& r, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir, "--out", "cannot create the output folder (" + (ec ? ec.message() : "not a folder") + ")");
+  if (access(dir.c_str(), W_OK) != 0) throw InputError(dir, "--out", "the output folder is not writable");
+  const auto path = [&](const char* n) { return (std::filesystem::path(dir) / n).string(); };
+  write_exr(r.final_image, path("final.exr"));
+  // The ray caster has no base plane: its baseplane.exr is a 1x1 placeholder.
+  write_exr(r.baseplane.width ? r.baseplane : Image(1, 1), path("baseplane.exr"));
+  write_png(r.final_image, path("final.png"));
+  write_text_atomic(path("report.json"), make_report(p, r).dump(2) + "\n");
+}
+
+}  // namespace ppconv

@@ -1,0 +1,26 @@
+// ppconv — a frame to render, as every model level takes it: the volume, the transfer function,
+// the view and its factorisation, and the configuration elaborated from them. The front end
+// (frontend/render.h) makes one from a scene.
+#pragma once
+#include <string>
+
+#include "golden/options.h"
+#include "golden/transfer.h"
+#include "golden/view.h"
+#include "golden/volume.h"
+#include "levels/config.h"
+
+namespace ppconv {
+
+struct Prepared {
+  std::string source;       // the scene file or builtin:NAME (errors and reports name it)
+  std::string description;  // the scene's one line
+  Volume volume;
+  TransferFunction transfer;
+  ViewSpec view;
+  RenderOptions render;     // the golden renderers' options
+  Factorization fz;
+  Config cfg;
+};
+
+}  // namespace ppconv

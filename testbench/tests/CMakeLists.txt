@@ -1,0 +1,31 @@
+# The tests: GoogleTest suites (one CTest test per case, gtest_discover_tests) with a CTest label
+# per level, so that `ctest -L cycle` runs one level's tests alone:
+#   golden  the reference model (kernels, factorisation, volumes, shear-warp, fixed point, VolPack)
+#   scene   scene files and the elaboration
+#   waves   wave dumps and GTKWave save files
+#   tlm     the tlm level
+#   cycle   the cycle level (tables, skewed memory, bit-exactness, mutations)
+#   cli     the command line, end to end (scripts/test-cli.sh)
+function(ppconv_test name label timeout)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${PPCONV_WARNINGS})
+  target_link_libraries(${name} PRIVATE ppconv_frontend GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS ${label})
+endfunction()
+
+ppconv_test(ppconv_golden_tests golden 600
+  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp)
+target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
+ppconv_test(ppconv_scene_tests scene 600 test_scene.cpp)
+ppconv_test(ppconv_wave_tests waves 600 test_wave_writer.cpp)
+target_include_directories(ppconv_wave_tests PRIVATE ${PPCONV_FSTAPI_DIR})  # reads FST back
+find_program(PPCONV_FST2VCD fst2vcd)  # optional cross-check with GTKWave's converters
+find_program(PPCONV_VCD2FST vcd2fst)
+target_compile_definitions(ppconv_wave_tests PRIVATE
+  PPCONV_FST2VCD="${PPCONV_FST2VCD}" PPCONV_VCD2FST="${PPCONV_VCD2FST}")
+ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
+ppconv_test(ppconv_cycle_tests cycle 900 test_arch.cpp)
+
+# Command-line behaviour (bad input, outputs) is tested on the real binary.
+add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
