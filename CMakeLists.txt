@@ -32,16 +32,20 @@ enable_testing()
 include(GoogleTest)
 
 # The folders, in the order of their arrows (each uses only those before it):
-#   modules/              the model under test (SystemC, cycle and tlm levels)
+#   modules/              the model under test (SystemC, cycle and tlm levels): includes nothing else
 #   testbench/support     wave dumps, atomic files
-#   testbench/golden      the golden reference model
-#   testbench/levels      the level runners, the cross-checker, the tables
+#   testbench/golden      the golden reference model (reads the model's format description only)
+#   testbench/driver      the host's driver: frame registers, the skewed memory's layout
+#   testbench/cosim       the cross-checker (golden-fixed behind one interface)
+#   testbench/levels      the level runners, the host, the monitors, the tables
 #   testbench/volpack     VolPack as an outside reference
 #   testbench/frontend    scenes, outputs, the command line, the benchmarks
 #   testbench/tests       the tests
+add_subdirectory(modules)
 add_subdirectory(testbench/support)
 add_subdirectory(testbench/golden)
-add_subdirectory(modules)
+add_subdirectory(testbench/driver)
+add_subdirectory(testbench/cosim)
 add_subdirectory(testbench/levels)
 add_subdirectory(testbench/volpack)
 add_subdirectory(testbench/frontend)

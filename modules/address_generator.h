@@ -1,72 +1,58 @@
-// ppconv — the address generator (Fig. 9 "Address Gen", Fig. 3, equation 8): steps i by N_p
-// from (0, 0, 0), then j, then k, to (V-1, V-1, V-1); each cycle it sends every bank the
-// internal index of equation 11 and the voxel's coordinates. V^3/N_p read cycles a frame,
-// after a preamble (-off_vk slices and -off_v rows) without reads (the chains of the first slots start there)
-// and followed by the pipeline's drain.
+// ppconv — the address generator (Fig. 9 "Address Gen", Fig. 3, equation 8): from frame_start_i
+// it waits PREAMBLE cycles (the chains of the first slots start there, with no reads), then
+// steps i by N_p, then j, then k over EXT_I x EXT_J x EXT_K voxels, sending each bank every cycle
+// the word its pipeline reads (equations 10-12 generalised to the volume's extents):
+//
+//   voxel (x, y, z) of a volume stored with extents X_p, Y_p, Z_p (multiples of N_p) lives in
+//   bank (x + y + z) mod N_p at word floor(m_s / N_p) + y X_p/N_p + z X_p Y_p/N_p, with
+//   m_s = (x + y + z) mod X_p (for a cube of side V: equation 11).
+//
+// In cycle g of a row, pipeline p reads the voxel at skew position m = g N_p + p of the row,
+// virtual i = (m - rot) mod EXT_I, which lies in bank p (or N_p - 1 - p mirrored). The word is
+// formed by adds only: per pipeline the skew index m_s (mod X_p) and the i term ADDR_CI * (real i)
+// step by N_p a cycle (and by the wrap constants where virtual i wraps round the row), and the
+// row term steps once a row and once a slice; the rotation moves by 1 a row and ADDR_JUMP a slice.
 #pragma once
 #include <systemc>
 
 #include <vector>
 
-#include "modules/arch.h"
-#include "modules/sc_types.h"
+#include "modules/core_params.h"
+#include "modules/register_file.h"
 
-namespace ppconv::arch {
-
-// The coordinates and request of pipeline p (virtual) at stream cycle t (may be < 0: preamble,
-// or >= V^3/N_p: drain; neither reads).
-BankRequest address_of(const Geometry& g, long t, int p);
-
-// The bank words of one row of the stream (slice k, row r): for skew index m, the internal
-// index of equation 11, with the row's terms computed once and no division per read.
-class StreamRow {
- public:
-  explicit StreamRow(const Geometry& g);
-  void start(int r, int k);
-  int vi(int m) const {  // the virtual i that skew index m holds
-    const int v = m - rot_;
-    return v < 0 ? v + g_.V : v;
-  }
-  // the row's terms: index = q + base() + ci() ri, s = (ri + c()) mod V, rot()
-  long base() const { return base_; }
-  long ci() const { return ci_; }
-  int c() const { return c_; }
-  int rot() const { return rot_; }
-  int64_t index(int m) const {
-    int v = vi(m);
-    if (skew_fault_) v = v == 0 ? g_.V - 1 : v - 1;  // the skew mutation: one rotation step off
-    const int ri = g_.real(v);
-    int s = ri + c_;
-    if (s >= g_.V) s -= g_.V;
-    return q_[size_t(s)] + base_ + ci_ * ri;
-  }
-
- private:
-  const Geometry& g_;
-  bool skew_fault_;
-  long coef_[3];         // index weight of object axis x, y, z: 0, V/N_p, V^2/N_p
-  long ci_ = 0, base_ = 0;
-  int c_ = 0, rot_ = 0;  // (rj + zk) mod V, the row's rotation
-  std::vector<int> q_;   // s / N_p
-};
+namespace ppconv::hw {
 
 class AddressGenerator : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_out<int64_t>> req{"req"};  // by physical bank: index, -1 = no read
-  sc_core::sc_out<bool> frame_start{"frame_start"};              // with the frame's first request
+  sc_core::sc_in<bool> clk_i{"clk_i"};
+  sc_core::sc_in<bool> rst_ni{"rst_ni"};
+  sc_core::sc_in<bool> frame_start_i{"frame_start_i"};
+  sc_core::sc_vector<sc_core::sc_out<uint32_t>> bank_req_o{"bank_req_o"};  // by bank: sc_types.h bank_req
 
-  AddressGenerator(sc_core::sc_module_name name, const Geometry& g);
+  AddressGenerator(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs);
+  // The stream cycle of the next request (-PREAMBLE at frame start); reads so far this frame.
   long cycle() const { return t_; }
+  uint64_t reads() const { return reads_done_; }
+  int slice() const { return k_; }
+  int row() const { return r_; }
+  int g() const { return g_; }
 
  private:
   void tick();
-  const Geometry& geo_;
-  long t_ = 0;  // stream cycle of the next request (starts at -preamble)
-  long reads_ = 0;         // V^3/N_p
-  int row_ = 0, k_ = 0, g_ = 0;  // the read's row, slice and cycle in the row (t_ >= 0)
-  StreamRow addr_;
+  void start_frame();
+  void next_row(bool new_slice);
+  const CoreParams& P_;
+  const RegisterFile& regs_;
+  bool running_ = false;
+  long t_ = 0, reads_ = 0;
+  uint64_t reads_done_ = 0;
+  int d_ = 1, ext_i_ = 1, ext_j_ = 1, row_cycles_ = 1, xp_ = 1;
+  int k_ = 0, r_ = 0, g_ = 0;
+  // pipeline 0's row-start terms, and each pipeline's running ones (virtual order)
+  int64_t vi0_ = 0, ci0_ = 0, ms0_ = 0, base_ = 0;
+  std::vector<int64_t> vi_, ci_, ms_;
+  int64_t ci_step_ = 0, ci_wrap_ = 0, ms_step_ = 0, ms_wrap_ = 0;
   std::vector<int> bank_of_pipe_;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

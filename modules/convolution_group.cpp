@@ -1,88 +1,112 @@
 #include "modules/convolution_group.h"
 
-#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <utility>
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
-ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe, const Geometry& g,
-                                   const ShearDDA& shear, GroupFormat fmt, TableMode table)
-    : name_(name), axis_(axis), p_(pipe), geo_(g), shear_(shear), fmt_(fmt), table_(table) {
-  const int M = g.M;
-  own_fold_ = DelayLine(name + ".folding_delay", g.mutated("folding", g.A));
+ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe, const CoreParams& params,
+                                   const RegisterFile& regs, const WeightGenerator& weights, TableMode table)
+    : name_(name), axis_(axis), p_(pipe), M_(params.M), params_(params), regs_(regs), gen_(weights), table_(table) {
+  const int M = M_;
+  if (M < 1 || M > kMaxTaps) throw std::invalid_argument(name + ": M = " + std::to_string(M) + " outside 1 .. 9");
+  // A folding delays of one register each, plus the spare for the folding+1 fault (A = 0: a wire)
+  own_fold_ = DelayLine(name + ".folding_delay", 2L * params.folds);
   for (int s = 0; s < M; ++s)
-    stages_.emplace_back(name + ".stage" + std::to_string(s), s, g.A, g.mutated("left_folding", g.cycles_per_row),
-                         pipe, g.Np, g.V);
+    stages_.emplace_back(name + ".stage" + std::to_string(s), s, params.folds, params.left_folding_capacity);
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
-  for (int s = 0; s + 1 < M; ++s)
-    pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname,
-                         axis == kJ ? g.mutated("j_delay", int(g.period(axis)))
-                                    : axis == kK ? g.mutated("k_delay", int(g.period(axis))) : 0);
+  const long cap = axis == kI ? 0 : axis == kJ ? params.j_delay_capacity : params.k_delay_capacity;
+  for (int s = 0; s + 1 < M; ++s) pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname, cap);
   P_.assign(size_t(M), Element{});
   for (int s = 0; s < M; ++s) {
-    tap_l_.push_back(g.tap_of_stage(s, axis));
-    tap_pos_.push_back(g.off + tap_l_.back());
     int64_t w = 1;
     for (int x = 0; x < s; ++x) w *= table.base;
     table_weight_.push_back(w);
   }
-  centre_ = -g.off_stream(axis);
-  n_axis_ = g.N[axis];
+  tap_l_.assign(size_t(M), 0);
   tap_.assign(size_t(M), &own_d_);
   path_.assign(size_t(M), TapPath::direct);
-  if (M < 1 || M > kMaxTaps) throw std::invalid_argument(name + ": M = " + std::to_string(M) + " outside 1 .. 9");
   step_ = step_fn(axis, M);
 }
 
-int ConvolutionGroup::latency() const { return geo_.A + (geo_.M - 1) * int(1 + period()) + 1; }
+bool ConvolutionGroup::start_frame() {
+  const Fault f = regs_.fault();
+  const int W = params_.fmt.weight_frac_bits, G = params_.fmt.guard_bits;
+  d_ = regs_.d();
+  for (int s = 0; s < M_; ++s) tap_l_[size_t(s)] = d_ > 0 || axis_ == kK ? s : M_ - 1 - s;
+  n_axis_ = int(regs_.get(axis_ == kI ? N_I : axis_ == kJ ? N_J : N_K));
+  k_phase_ = int(regs_.get(K_PHASE));
+  shift_ = axis_ == kI ? W - G : axis_ == kJ ? W : W + G;
+  bits_ = params_.stage_bits;
+  vmax_ = (1 << params_.voxel_bits) - 1;
+  clamp_ = axis_ == kK;
+  saturate_ = params_.fmt.saturate && f != FAULT_SATURATION_OFF;
+  nearest_ = params_.fmt.rounding == Rounding::nearest;
+  // the folding delay: A registers of 1 cycle (2 or 0 with the folding faults)
+  const long per = f == FAULT_FOLDING_LONG ? 2 : f == FAULT_FOLDING_SHORT ? 0 : 1;
+  bool ok = own_fold_.set_length(per * params_.folds);
+  const long row = regs_.get(ROW_CYCLES), slice = regs_.get(SLICE_CYCLES);
+  const long left = row + (f == FAULT_LEFT_FOLDING_LONG ? 1 : f == FAULT_LEFT_FOLDING_SHORT ? -1 : 0);
+  const int p = d_ > 0 ? p_ : params_.Np - 1 - p_;  // the pipeline's position in the stream's row
+  for (auto& st : stages_) ok &= st.start_frame(p, params_.Np, int(regs_.get(EXT_I)), left, f == FAULT_SELECTORS_SWAPPED);
+  long period = axis_ == kI ? 0 : axis_ == kJ ? row : slice;
+  if (axis_ == kJ) period += f == FAULT_J_DELAY_LONG ? 1 : f == FAULT_J_DELAY_SHORT ? -1 : 0;
+  if (axis_ == kK) period += f == FAULT_K_DELAY_LONG ? 1 : f == FAULT_K_DELAY_SHORT ? -1 : 0;
+  for (auto& dl : pdelay_) ok &= dl.set_length(period);
+  for (auto& e : P_) e = Element{};
+  own_d_ = chain0_ = last_pos_ = chain_in_prev_last_ = Element{};
+  return ok;
+}
+
+int ConvolutionGroup::latency() const {
+  const long period = pdelay_.empty() ? 0 : pdelay_[0].length();
+  return int(own_fold_.length() + long(M_ - 1) * (1 + period) + 1);
+}
 
 template <int AX>
 inline void ConvolutionGroup::start_chain(const Element& own, Element* out) const {
-  const Geometry& g = geo_;
   Element& c = *out;
   c = own;
   c.v = 0;
-  if constexpr (AX == kI || AX == kJ) {
-    // i: the slot wraps within the row (the left folding); j: a chain started in the last
-    // rows of a slice serves the first rows of the next one
-    int vslot = (AX == kI ? own.vi : own.vr) - g.off_v, kk = own.vk;
-    if (vslot >= g.V) vslot -= g.V, kk += AX == kJ;
-    const SlotInfo& s = shear_.slot(Axis(AX), g.real_slot(vslot), kk);
-    (AX == kI ? c.vi : c.vr) = int16_t(vslot);
-    (AX == kI ? c.u : c.w) = int16_t(s.ray);
-    (AX == kI ? c.ei : c.ej) = s.enabled && own.live;
-    c.vk = int16_t(kk);
-    c.ph = uint16_t(s.phase);
+  if constexpr (AX == kJ) {
+    // the j-slot (and its slice) the shear block gave the own element's row; the chain's i-slot
+    // comes from the tap in the slot's own slice, real row max(sj, 0): stage ts
+    c.k = int16_t(own.k + (own.jnext ? 1 : 0));
+    c.jnext = false;
+    c.ej = own.ej && own.live;
+    const int l = (own.sj > 0 ? own.sj : 0) - own.sj + params_.below;
+    c.ts = uint8_t(d_ > 0 ? l : M_ - 1 - l);
+  } else if constexpr (AX == kK) {
+    // the k-slot: the chain started on slice kk serves slice kk + below
+    const int sk = own.k + params_.below;
+    c.k = int16_t(sk);
+    c.ek = own.live && sk >= 0 && sk < n_axis_;
   } else {
-    const int vslot = own.vk - g.off_vk;
-    c.vk = int16_t(vslot);
-    c.ek = own.live && vslot >= 0 && vslot < g.N[kK];
-    c.ph = uint16_t(shear_.k_phase());
+    c.ei = own.ei && own.live;
   }
 }
 
 template <int AX>
 inline int64_t ConvolutionGroup::weight(const Element& c, int s) const {
   if (table_.on) return table_weight_[size_t(s)];
-  const Geometry& g = geo_;
-  const int slot = AX == kI ? slot_i(g, c) : AX == kJ ? slot_j(g, c) : slot_k(c);
-  const unsigned pos = unsigned(slot + tap_pos_[size_t(s)]);
+  const int slot = AX == kI ? c.si : AX == kJ ? c.sj : c.k;
+  const int l = tap_l_[size_t(s)];
+  const unsigned pos = unsigned(slot + l - params_.below);
   if (pos >= unsigned(n_axis_)) return 0;  // taps outside the volume read 0
-  return shear_.weights(c.ph, c.vk)[tap_l_[size_t(s)]];
+  const int phase = AX == kI ? c.pi : AX == kJ ? c.pj : k_phase_;
+  return gen_.weights(phase, c.k)[l];
 }
 
-// Copies the slot tags of the earlier groups from the centre tap (the one always inside the
-// slot's own row and slice).
+// The slot tags of the earlier groups: from the tap in the slot's own slice.
 template <int AX>
 static inline void take_tags(Element* c, const Element& t) {
   if constexpr (AX == kI) return;
-  c->vi = t.vi;
+  c->si = t.si;
   c->u = t.u;
   c->ei = t.ei;
   if constexpr (AX == kK) {
-    c->vr = t.vr;
+    c->sj = t.sj;
     c->w = t.w;
     c->ej = t.ej;
   }
@@ -90,22 +114,21 @@ static inline void take_tags(Element* c, const Element& t) {
 
 template <int AX, int M>
 void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, Element* publish) {
-  const int sc = centre_;
+  const int tag_stage = params_.below;  // the k-group's: the centre tap (slice sk)
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
   last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
   chain_in_prev_last_ = chain_in[M - 1];
-  const Element* lat = chain_in - 1;  // L_s = lat[s]: what the right neighbour published
-  // Own element through A folding delays: W0-D.
-  own_fold_.step(own, &own_d_);  // own(t - A)
+  const Element* lat = chain_in - 1;  // L_s = lat[s]
+  own_fold_.step(own, &own_d_);       // own(t - A): W0-D
   Element* P = P_.data();
-  // Stages M-1 .. 1, in place: stage s takes stage s - 1's register of the last cycle through
-  // the group's delay (none for i, the j-delay, the k-delay).
+  // Stages M-1 .. 1, in place: stage s takes stage s - 1's register of the last cycle through the
+  // group's delay (none for i, the j-delay, the k-delay).
   for (int s = M - 1; s >= 1; --s) {
     Element& c = P[s];
     pdelay_[size_t(s - 1)].step(P[s - 1], &c);
     TapPath path;
     const Element& t = stages_[size_t(s)].tap(lat[s], c.m, &path);
-    if (s == sc) take_tags<AX>(&c, t);
+    if (AX == kJ ? s == c.ts : AX == kK && s == tag_stage) take_tags<AX>(&c, t);
     c.v += weight<AX>(c, s) * t.v;
     tap_[size_t(s)] = &t;
     path_[size_t(s)] = path;
@@ -114,17 +137,25 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
   {
     Element& c = P[0];
     start_chain<AX>(own_d_, &c);
-    if (sc == 0) take_tags<AX>(&c, own_d_);
     chain0_ = c;
     c.v = weight<AX>(c, 0) * own_d_.v;
     tap_[0] = &own_d_;
     path_[0] = TapPath::direct;
   }
-  // The last stage rounds the group's sum (format.h step 4).
+  // The last stage rounds the group's sum and fits it to the stage register (or the voxel range).
   Element& last = P[M - 1];
   if (!table_.on) {
-    const int64_t r = round_shift(last.v, fmt_.shift, fmt_.rounding);
-    last.v = fmt_.clamp_to_voxels ? std::clamp<int64_t>(r, 0, fmt_.vmax) : fit_signed(r, fmt_.bits, fmt_.saturate);
+    int64_t r = last.v;
+    if (shift_ > 0) r = (r + (nearest_ ? int64_t(1) << (shift_ - 1) : 0)) >> shift_;
+    if (clamp_) {
+      r = r < 0 ? 0 : r > vmax_ ? vmax_ : r;
+    } else if (saturate_) {
+      const int64_t hi = (int64_t(1) << (bits_ - 1)) - 1;
+      r = r > hi ? hi : r < -hi - 1 ? -hi - 1 : r;
+    } else {
+      r = int64_t(uint64_t(r) << (64 - bits_)) >> (64 - bits_);  // two's complement wrap
+    }
+    last.v = r;
   }
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.
   publish[0] = own;
@@ -147,4 +178,4 @@ ConvolutionGroup::StepFn ConvolutionGroup::step_fn(Axis axis, int M) {
   return t.at(size_t(M - 1));
 }
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

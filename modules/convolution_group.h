@@ -1,31 +1,25 @@
 // ppconv — a 1D convolution group of one pipeline (the i, j or k group of Fig. 6(a) and Fig. 9):
 // M multiply-add stages, the lateral chain that brings the neighbours' elements one pipeline per
-// cycle, and the delay lines between stages (none for i, the j-delay V/N_p for j, the k-delay
-// V^2/N_p for k). The group's own element starts a chain whose slot (the resampling position)
-// stays in the pipeline while the taps (sheared positions) arrive from the right.
+// cycle, and the delay lines between stages (none for i, the j-delay ROW_CYCLES for j, the k-delay
+// SLICE_CYCLES for k). The group's own element starts a chain whose resampling position stays in
+// the pipeline while the taps (sheared positions) arrive from the right (Table 2).
 #pragma once
-#include <array>
 #include <string>
 #include <vector>
 
-#include "modules/arch.h"
 #include "modules/convolution_stage.h"
+#include "modules/core_params.h"
 #include "modules/delay_line.h"
-#include "modules/shear_dda.h"
+#include "modules/element.h"
+#include "modules/register_file.h"
+#include "modules/weight_generator.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
-struct GroupFormat {
-  int shift = 0;       // rounding shift of the group's sum (format.h step 4)
-  int bits = 32;       // stage register width
-  bool saturate = true;
-  bool clamp_to_voxels = false;  // the k-group's sample: clamp to [0, vmax]
-  int vmax = 255;
-  Rounding rounding = Rounding::nearest;
-};
+enum Axis { kI = 0, kJ = 1, kK = 2 };
 
-// Table mode (Tables 1 and 2): stage s weighs its tap by base^s, no masks, no rounding, so that
-// a register's value decodes to the voxels it holds.
+// Table mode (Tables 1 and 2): stage s weighs its tap by base^s, no masks, no rounding, so that a
+// register's value decodes to the voxels it holds.
 struct TableMode {
   bool on = false;
   int64_t base = 128;
@@ -33,25 +27,26 @@ struct TableMode {
 
 class ConvolutionGroup {
  public:
-  ConvolutionGroup(const std::string& name, Axis axis, int pipe, const Geometry& g, const ShearDDA& shear,
-                   GroupFormat fmt, TableMode table = {});
+  ConvolutionGroup(const std::string& name, Axis axis, int pipe, const CoreParams& params, const RegisterFile& regs,
+                   const WeightGenerator& weights, TableMode table = {});
+  // Programs the frame from the registers; false when a delay line cannot take its length.
+  bool start_frame();
   // One clock. own: this cycle's element entering the group in this pipeline (from the bank or
   // the previous group); chain_in[s-1] = L_s, the neighbour's chain from the last cycle;
   // publish[0 .. M-1] receives what this pipeline passes to its left neighbour for the next
-  // cycle (own, L_1 .. L_{M-1}). Returns the group's output register (valid one full group
-  // latency after its own element). `own` must not be this group's own register.
+  // cycle (own, L_1 .. L_{M-1}). Returns the group's output register. `own` must not be this
+  // group's own register.
   const Element& step(const Element& own, const Element* chain_in, Element* publish) {
     (this->*step_)(own, chain_in, publish);
     return P_[P_.size() - 1];
   }
-  static constexpr int kMaxTaps = 9;  // M at the cycle level
   using StepFn = void (ConvolutionGroup::*)(const Element&, const Element*, Element*);
   template <int AX, int M>
   void step_axis(const Element& own, const Element* chain_in, Element* publish);
-  int chain_width() const { return geo_.M; }
+
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
-  const Element& own_delayed() const { return own_d_; }       // W0-D
-  const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (before rounding)
+  const Element& own_delayed() const { return own_d_; }           // W0-D
+  const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (the last one rounded)
   const Element& tap(int s) const { return *tap_[size_t(s)]; }   // the operand of stage s (W{s-1}-a,b)
   // The chain entering stage 0 this cycle (its resampling position: W0-A) and the sheared
   // position after the last stage (W{M-1}-b: the position chain runs one hop past the taps).
@@ -59,11 +54,12 @@ class ConvolutionGroup {
   const Element& last_position() const { return last_pos_; }
   TapPath tap_path(int s) const { return path_[size_t(s)]; }
   const Element& output() const { return P_[P_.size() - 1]; }
+  const DelayLine& folding_delay() const { return own_fold_; }        // on the own element
   const DelayLine& stage_delay(int s) const { return pdelay_[size_t(s)]; }  // after stage s
   const ConvolutionStage& stage(int s) const { return stages_[size_t(s)]; }
-  int latency() const;  // own element in -> output register
-  long period() const { return geo_.period(axis_); }
+  int latency() const;  // own element in -> output register (this frame)
   Axis axis() const { return axis_; }
+  int taps() const { return M_; }
 
  private:
   static StepFn step_fn(Axis axis, int M);
@@ -74,25 +70,27 @@ class ConvolutionGroup {
 
   std::string name_;
   Axis axis_;
-  int p_;
-  const Geometry& geo_;
-  const ShearDDA& shear_;
-  GroupFormat fmt_;
+  int p_, M_;
+  const CoreParams& params_;
+  const RegisterFile& regs_;
+  const WeightGenerator& gen_;
   TableMode table_;
+  // elaborated
   DelayLine own_fold_;                     // A folding delays on the own element
-  Element own_d_;                          // W0-D
   std::vector<ConvolutionStage> stages_;   // index s = 1 .. M-1 used
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
   std::vector<Element> P_;                 // the stage registers W{s}-c
-  std::vector<int> tap_l_;                 // real tap index of stage s
-  std::vector<int> tap_pos_;               // its offset from the slot: off + l
-  int n_axis_ = 0;                         // N along the axis: taps outside read 0
   std::vector<int64_t> table_weight_;      // table mode: base^s
-  int centre_ = 0;
-  StepFn step_ = nullptr;                         // the stage whose tap is the centre (tags)
-  std::vector<const Element*> tap_;        // this cycle's operands (valid until the next step)
+  StepFn step_ = nullptr;
+  // the frame's
+  std::vector<int> tap_l_;                 // real tap index of stage s
+  int n_axis_ = 0, k_phase_ = 0, shift_ = 0, bits_ = 32, vmax_ = 255, d_ = 1;
+  bool saturate_ = true, nearest_ = true, clamp_ = false;
+  // this cycle's
+  Element own_d_;                          // W0-D
+  std::vector<const Element*> tap_;        // the operands (valid until the next step)
   std::vector<TapPath> path_;
   Element chain0_, last_pos_, chain_in_prev_last_;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

@@ -1,52 +1,55 @@
 // ppconv — one convolution pipeline (paper sections 4.3-5.2): the i, j and k groups of M
 // multiply-add stages each, fed by its own memory bank, talking only to its left and right
 // neighbours on the ring (the lateral links carry voxels and partial results, Fig. 4, Fig. 5),
-// with the shear DDA that gives each slot its resampling position. The direction selector takes
+// with the shear DDA that gives each voxel its resampling position. The direction selector takes
 // the lateral input from the right neighbour, or from the left one for views traversed in
-// reverse (arch.h).
+// reverse (ORDER).
 #pragma once
 #include <systemc>
 
 #include <memory>
 
-#include "modules/arch.h"
 #include "modules/convolution_group.h"
+#include "modules/core_params.h"
+#include "modules/register_file.h"
 #include "modules/sc_types.h"
 #include "modules/shear_dda.h"
+#include "modules/weight_generator.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 class ConvolutionPipeline : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<bool> frame_start{"frame_start"};
-  sc_core::sc_in<uint32_t> voxel{"voxel"};           // from this pipeline's bank
-  sc_core::sc_in<Lateral> from_right{"from_right"};  // ring neighbours
-  sc_core::sc_in<Lateral> from_left{"from_left"};
-  sc_core::sc_out<Lateral> lateral{"lateral"};
-  sc_core::sc_out<Element> sample{"sample"};         // to the deskew
+  sc_core::sc_in<bool> clk_i{"clk_i"};
+  sc_core::sc_in<bool> rst_ni{"rst_ni"};
+  sc_core::sc_in<bool> frame_start_i{"frame_start_i"};
+  sc_core::sc_in<uint32_t> voxel_i{"voxel_i"};          // from this pipeline's bank
+  sc_core::sc_in<Lateral> from_right_i{"from_right_i"};  // ring neighbours
+  sc_core::sc_in<Lateral> from_left_i{"from_left_i"};
+  sc_core::sc_out<Lateral> lateral_o{"lateral_o"};
+  sc_core::sc_out<Element> sample_o{"sample_o"};         // to the deskew
 
-  ConvolutionPipeline(sc_core::sc_module_name name, int bank, const Geometry& g, const ShearDDA& shear,
-                      const Formats& fmt, TableMode table = {});
+  // Pipeline `bank` of the core (wired to bank `bank`); side_band: fill the observation side band.
+  ConvolutionPipeline(sc_core::sc_module_name name, int bank, const CoreParams& params, const RegisterFile& regs,
+                      const WeightGenerator& weights, TableMode table, bool side_band);
   int bank() const { return n_; }
   ConvolutionGroup& group(Axis a) { return *groups_[a]; }
   const ConvolutionGroup& group(Axis a) const { return *groups_[a]; }
-  int latency() const;  // voxel in -> sample out
-  const Formats& formats() const { return fmt_; }
+  const ShearDda& shear() const { return shear_; }
+  int latency() const;  // voxel in -> sample out (this frame)
+  bool frame_ok() const { return frame_ok_; }
 
  private:
   void tick();
-  const Geometry& geo_;
-  Formats fmt_;
-  int n_, p_;
+  const CoreParams& params_;
+  const RegisterFile& regs_;
+  int n_;
+  ShearDda shear_;
   std::unique_ptr<ConvolutionGroup> groups_[3];
-  Lateral out_;  // scratch for the lateral output
-  // The shear block's stream position: the cycle of the request whose data arrive now (the
-  // bank answers one cycle after the address generator asks); idle until frame_start.
+  Lateral out_;
+  bool side_band_ = true, frame_ok_ = true, reverse_ = false;  // reverse_: the lateral input from the left
+  int countdown_ = 0;  // cycles from frame_start_i to the frame's first voxel: the bank's two edges
   bool running_ = false;
-  long read_cycles_ = 0;  // V^3/N_p
-  long t_ = 0;
-  int k_ = 0, row_ = 0, g_ = 0, rot_ = 0;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

@@ -1,37 +1,53 @@
-// ppconv — one multiply-add stage of a 1D convolution group (Fig. 6(d)), with its tap path:
-// the lateral input L_s (the voxel or partial result that came s pipelines over the ring), the
-// folding delays (1 each) and the left-folding delay (V/N_p) on it, and the folding selector that
-// picks the aligned copy (Fig. 8(c)): A - f folding delays, after the left-folding delay when the
-// tap crosses the row's wrap (m + s >= V).
+// ppconv — one multiply-add stage of a 1D convolution group (Fig. 6(d)), with its tap path: the
+// lateral input L_s (the voxel or partial result that came s pipelines over the ring), the folding
+// delays (one register each) and the left-folding delay (ROW_CYCLES) on it, and the folding
+// selector that picks the aligned copy (Fig. 8(c)): A - f folding delays, after the left-folding
+// delay when the tap crosses the row's wrap (m + s >= EXT_I).
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include "modules/arch.h"
 #include "modules/delay_line.h"
+#include "modules/element.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 enum class TapPath : uint8_t { direct, folded, left_folded };
 
 class ConvolutionStage {
  public:
-  // Stage s of a group in pipeline p of N_p, rows of V voxels: its tap crosses f = (p + s) / N_p
-  // folds, fixed by the wiring.
-  ConvolutionStage(const std::string& name, int s, int A, int left_fold_len, int p, int Np, int V)
-      : s_(s), A_(A), wrap_(V - s), x_(size_t(A - (p + s) / Np)), folded_((p + s) / Np != 0), fold_(size_t(A) + 1),
-        left_(name + ".left_folding_delay", left_fold_len), left_fold_(size_t(A > 0 ? A : 1)), nfold_(fold_.size()),
-        nleft_(left_fold_.size()) {}
+  // Stage s of a group: A folding delays are built per tap, and a left-folding delay of
+  // `left_capacity`.
+  ConvolutionStage(const std::string& name, int s, int A, long left_capacity)
+      : s_(s), A_(A), fold_(size_t(A) + 1), left_(name + ".left_folding_delay", left_capacity),
+        left_fold_(size_t(A > 0 ? A : 1)), nfold_(fold_.size()), nleft_(left_fold_.size()) {}
+  // Programs the frame: the pipeline's position p in the stream's row (of N_p: the tap crosses
+  // f = (p + s) / N_p folds), the row's length EXT_I (where the wrap lies), the left-folding
+  // delay's length and whether the selectors are swapped (a fault). False if the length does not fit.
+  bool start_frame(int p, int Np, int ext_i, long left_length, bool swap) {
+    const int f = (p + s_) / Np;
+    x_ = size_t(A_ - f);
+    folded_ = f != 0;
+    wrap_ = ext_i - s_;
+    swap_ = swap;
+    for (auto& e : fold_) e = Element{};
+    for (auto& e : left_fold_) e = Element{};
+    head_ = lhead_ = 0;
+    return left_.set_length(left_length);
+  }
   // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
   // whose own element has skew index m (the selector); `path` reports the choice. The reference
   // holds until the next clock.
   const Element& tap(const Element& lateral, int m, TapPath* path) {
-    // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - V/N_p - x)
+    // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - ROW_CYCLES - x)
     head_ = head_ == 0 ? nfold_ - 1 : head_ - 1;
     fold_[head_] = lateral;
     lhead_ = lhead_ == 0 ? nleft_ - 1 : lhead_ - 1;
     left_.step(lateral, &left_fold_[lhead_]);
-    if (m >= wrap_) {  // m + s >= V: the tap crosses the row's wrap
+    bool wrapped = m >= wrap_;  // m + s >= EXT_I: the tap crosses the row's wrap
+    if (swap_ && (wrapped || folded_)) wrapped = !wrapped;
+    if (wrapped) {
       *path = TapPath::left_folded;
       size_t at = lhead_ + x_;
       if (at >= nleft_) at -= nleft_;
@@ -48,16 +64,18 @@ class ConvolutionStage {
     return fold_[at];
   }
   int index() const { return s_; }
+  int folding_registers() const { return int(nfold_) - 1 + int(nleft_) - 1; }
 
  private:
-  int s_, A_, wrap_;
-  size_t x_;     // A - f: the folding delays the aligned copy has passed
-  bool folded_;  // f > 0
+  int s_, A_, wrap_ = 1 << 30;
+  size_t x_ = 0;         // A - f: the folding delays the aligned copy has passed
+  bool folded_ = false;  // f > 0
+  bool swap_ = false;
   std::vector<Element> fold_;       // the folding delays, 1 cycle each (a ring from head_)
-  DelayLine left_;                  // the left-folding delay, V/N_p
+  DelayLine left_;                  // the left-folding delay, ROW_CYCLES
   std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays (a ring from lhead_)
   size_t nfold_, nleft_;            // their lengths
   size_t head_ = 0, lhead_ = 0;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

@@ -1,20 +1,31 @@
-// ppconv — delay lines (Table 3): the j-delay (V/N_p), the k-delay (V^2/N_p), the
-// left-folding delay (V/N_p) and the folding delay (1). A delay line of length n gives at its
-// output what entered n cycles before (n = 0: a wire).
+// ppconv — a delay line (Table 3): a memory of `capacity` words read and written once a cycle,
+// whose length the frame programs (the j-delay ROW_CYCLES, the k-delay SLICE_CYCLES, the
+// left-folding delay ROW_CYCLES; the folding delay is one register). A line of length n gives at
+// its output what entered n cycles before (n = 0: a wire). One spare word beyond the capacity
+// lets the fault injection lengthen a full line by one cycle.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "modules/arch.h"
+#include "modules/element.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 class DelayLine {
  public:
   DelayLine() = default;
-  DelayLine(std::string name, int length) : name_(std::move(name)), buf_(size_t(length)), n_(size_t(length)) {}
-  int length() const { return int(buf_.size()); }
+  DelayLine(std::string name, long capacity) : name_(std::move(name)), cap_(capacity), buf_(size_t(capacity) + 1) {}
   const std::string& name() const { return name_; }
+  long capacity() const { return cap_; }
+  long length() const { return long(n_); }
+  // Programs the length (at frame start): 0 .. capacity + 1; the line's contents are cleared.
+  bool set_length(long n) {
+    if (n < 0 || n > cap_ + 1) return false;
+    n_ = size_t(n);
+    pos_ = 0;
+    for (size_t i = 0; i < n_; ++i) buf_[i] = Element{};
+    return true;
+  }
   // One clock: *out = the element that entered length() cycles ago; the line takes `in`
   // (in and out are distinct registers).
   void step(const Element& in, Element* out) {
@@ -27,12 +38,12 @@ class DelayLine {
       if (++pos_ == n_) pos_ = 0;
     }
   }
-  size_t bits(int value_bits) const { return buf_.size() * size_t(value_bits); }
 
  private:
   std::string name_;
+  long cap_ = 0;
   std::vector<Element> buf_;
   size_t n_ = 0, pos_ = 0;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

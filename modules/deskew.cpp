@@ -1,37 +1,42 @@
 #include "modules/deskew.h"
 
-namespace ppconv::arch {
+#include <algorithm>
 
-Deskew::Deskew(sc_core::sc_module_name name, const Geometry& g) : sc_module(name), geo_(g) {
-  lanes_.resize(size_t(g.Np));
-  for (int i = 0; i < g.V; ++i) lane_of_.push_back(i % g.Np);
-  in.init(g.Np);
-  slot.init(g.Np);
-  sample.init(g.Np);
+namespace ppconv::hw {
+
+Deskew::Deskew(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs)
+    : sc_module(name), P_(params), regs_(regs), lanes_(size_t(params.Np)) {
+  sample_i.init(size_t(params.Np));
+  smp_o.init(size_t(params.Np));
   SC_HAS_PROCESS(Deskew);
   SC_METHOD(tick);
-  sensitive << clk.pos();
+  sensitive << clk_i.pos();
   dont_initialize();
 }
 
 void Deskew::tick() {
-  const int Np = geo_.Np;
-  const Element** lanes = lanes_.data();
+  if (frame_start_i.read()) {
+    shift_ = regs_.fault() == FAULT_DESKEW_LANE ? 1 : 0;
+    seen_last_ = false;
+  }
+  const int Np = P_.Np;
   std::fill(lanes_.begin(), lanes_.end(), nullptr);
+  bool last = false;
   for (int n = 0; n < Np; ++n) {
-    const Element& e = in[size_t(n)].read();
-    if (e.last && frame_end_ < 0) frame_end_ = cycle_;
-    if (!sample_enabled(geo_, e)) continue;
-    lanes[lane_of_[size_t(slot_i(geo_, e))]] = &e;  // distinct slots of one row: distinct lanes
+    const Element& e = sample_i[size_t(n)].read();
+    if (e.last && e.live && !seen_last_) last = true;
+    if (!(e.live && e.ei && e.ej && e.ek)) continue;
+    // distinct slots of one row: distinct lanes
+    lanes_[size_t((e.si + shift_) & (Np - 1))] = &e;
   }
+  if (last) seen_last_ = true;
   for (int n = 0; n < Np; ++n) {
-    const Element* e = lanes[n];
-    Lane l;  // none: all zero
-    if (e) l = {true, slot_i(geo_, *e), slot_j(geo_, *e), slot_k(*e), e->u, e->w, uint32_t(e->v)};
-    slot[size_t(n)].write(l.slot_word());
-    sample[size_t(n)].write(l.sample_word());
+    const Element* e = lanes_[size_t(n)];
+    SampleTrace s;  // none: all zero
+    if (e) s = {true, e->si, e->sj, e->k, e->u, e->w, uint32_t(e->v)};
+    smp_o[size_t(n)].write(s);
   }
-  ++cycle_;
+  last_o.write(last);
 }
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

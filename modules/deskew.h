@@ -1,42 +1,36 @@
 // ppconv — the deskew (Fig. 9): the convolution pipelines deliver their samples skewed (pipeline
-// p holds skew index m of its row); the deskew multiplexer routes each to the rendering pipeline
-// of its slot, i mod N_p, so that rendering pipeline n always composites the rays of slots
-// n, n + N_p, ... (one cycle).
+// p holds skew index m of its row); the deskew multiplexer routes each enabled sample to the
+// rendering pipeline of its slot, i mod N_p (the low bits of the slot's i), so that rendering
+// pipeline n always composites the rays of slots n, n + N_p, ... (one cycle). A sample is enabled
+// when its slot is enabled along i and j (Fig. 7) and its k-slot lies in the volume.
 #pragma once
 #include <systemc>
 
 #include <vector>
 
-#include "modules/arch.h"
-#include "modules/lane.h"
+#include "modules/core_params.h"
+#include "modules/register_file.h"
 #include "modules/sc_types.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 class Deskew : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_vector<sc_core::sc_in<Element>> in{"in"};  // by convolution pipeline (bank)
-  // by rendering pipeline: the packed slot and sample (lane.h), plain signals
-  sc_core::sc_vector<sc_core::sc_out<uint64_t>> slot{"slot"}, sample{"sample"};
+  sc_core::sc_in<bool> clk_i{"clk_i"};
+  sc_core::sc_in<bool> frame_start_i{"frame_start_i"};
+  sc_core::sc_vector<sc_core::sc_in<Element>> sample_i{"sample_i"};     // by convolution pipeline (bank)
+  sc_core::sc_vector<sc_core::sc_out<SampleTrace>> smp_o{"smp_o"};      // by rendering pipeline
+  sc_core::sc_out<bool> last_o{"last_o"};  // the chains of the frame's last read pass (one cycle)
 
-  Deskew(sc_core::sc_module_name name, const Geometry& g);
-  // The cycle the chains of the frame's last read arrived: the frame has drained through the
-  // convolution pipelines (-1 until then).
-  long frame_end() const { return frame_end_; }
+  Deskew(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs);
 
  private:
   void tick();
-  const Geometry& geo_;
-  long cycle_ = 0, frame_end_ = -1;
+  const CoreParams& P_;
+  const RegisterFile& regs_;
+  int shift_ = 0;  // the deskew-lane+1 fault
+  bool seen_last_ = false;
   std::vector<const Element*> lanes_;  // this cycle's sample by rendering pipeline
-  std::vector<int> lane_of_;           // i mod N_p
 };
 
-// An enabled sample: a slot inside the volume that a ray meets (Fig. 7's enable flag).
-inline bool sample_enabled(const Geometry& g, const Element& e) {
-  const int i = slot_i(g, e), j = slot_j(g, e);
-  return e.ei && e.ej && e.ek && i >= 0 && i < g.N[kI] && j >= 0 && j < g.N[kJ];
-}
-
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

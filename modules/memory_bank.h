@@ -1,34 +1,32 @@
-// ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12): V^3/N_p words,
-// one access per T_m; the data leave one cycle after the request.
+// ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12), outside the core
+// as external SDRAM: a word per request, one access per T_m; the data leave one cycle after the
+// request. The host fills it through its backdoor (the testbench's driver knows the layout).
 #pragma once
 #include <systemc>
 
 #include <vector>
 
-#include "golden/volume.h"
-#include "modules/arch.h"
-#include "modules/sc_types.h"
-
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 class MemoryBank : public sc_core::sc_module {
  public:
-  sc_core::sc_in<bool> clk{"clk"};
-  sc_core::sc_in<int64_t> req{"req"};  // the index to read, -1: none
-  sc_core::sc_out<uint32_t> data{"data"};
+  sc_core::sc_in<bool> clk_i{"clk_i"};
+  sc_core::sc_in<uint32_t> req_i{"req_i"};  // {valid, word} (sc_types.h bank_req)
+  sc_core::sc_out<uint32_t> rdata_o{"rdata_o"};
 
-  MemoryBank(sc_core::sc_module_name name, int bank, const Geometry& g);
-  // Stores the volume once across the banks (the host's load): voxel (x, y, z) of the V^3 cube
-  // goes to bank n_p at index i_p; the padding is 0.
-  static void load(std::vector<MemoryBank*>& banks, const Geometry& g, const Volume& vol);
-  uint64_t words_count() const { return mem_.size(); }
+  MemoryBank(sc_core::sc_module_name name, size_t words);
+  size_t size() const { return mem_.size(); }
+  uint16_t& word(size_t i) { return mem_[i]; }  // the host's backdoor
+  uint16_t word(size_t i) const { return mem_[i]; }
   uint64_t reads() const { return reads_; }
+  uint64_t out_of_range() const { return bad_; }
+  int64_t last_index() const { return last_; }  // the word read at the last edge (-1: none)
 
  private:
   void tick();
-  int n_;
   std::vector<uint16_t> mem_;
-  uint64_t reads_ = 0;
+  uint64_t reads_ = 0, bad_ = 0;
+  int64_t last_ = -1;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

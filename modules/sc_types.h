@@ -1,21 +1,55 @@
-// ppconv — the payloads of the SystemC signals between blocks, with what sc_signal needs
-// (==, <<, sc_trace).
+// ppconv — the payloads of the SystemC signals, with what sc_signal needs (==, <<, sc_trace).
+//
+// The core's ports (core.h) carry one payload per rendering pipeline or bank; each corresponds to
+// one packed Verilog port of the same name, fields from the most significant end in the order
+// they are declared here (ARCHITECTURE.md "Ports").
 #pragma once
 #include <systemc>
 
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <ostream>
 
-#include "modules/arch.h"
+#include "modules/core_params.h"
+#include "modules/element.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
-// The lateral link of one pipeline: the chain values it passes to its neighbour, per group.
-constexpr int kMaxLateral = 9;  // M <= 9 at the cycle level
+// A bank request: bit 31 valid, bits 30..0 the word address (equation 11).
+constexpr uint32_t kReqValid = 0x80000000u;
+inline uint32_t bank_req(bool valid, uint32_t addr) { return valid ? (kReqValid | addr) : 0u; }
+
+// A base-plane accumulator word: Q1.A opacity, Q1.C colour (Verilog {a, r, g, b}).
+struct Accum {
+  uint32_t a = 0, r = 0, g = 0, b = 0;
+  bool operator==(const Accum& o) const { return a == o.a && r == o.r && g == o.g && b == o.b; }
+};
+
+// A base-plane write (Verilog bp_wreq_o {we, addr, a, r, g, b}).
+struct BaseWrite {
+  bool we = false;
+  uint32_t addr = 0;  // w * BASE_W + u
+  Accum data;
+  bool operator==(const BaseWrite& o) const { return we == o.we && addr == o.addr && data == o.data; }
+};
+
+// The sample trace port (observation, as Ibex's RVFI): the sample that enters rendering pipeline
+// n this cycle (Verilog smp_o {valid, i, j, k, u, w, s}).
+struct SampleTrace {
+  bool valid = false;
+  int16_t i = 0, j = 0, k = 0;  // its slot
+  int16_t u = 0, w = 0;         // its ray
+  uint32_t s = 0;               // the sample
+  bool operator==(const SampleTrace& o) const {
+    return valid == o.valid && i == o.i && j == o.j && k == o.k && u == o.u && w == o.w && s == o.s;
+  }
+};
+
+// The lateral link of one pipeline: the chain elements it passes to its left neighbour, per group.
 struct Lateral {
   // group a's M entries at e[a M .. a M + M - 1]: one block, copied and compared at once
-  std::array<Element, 3 * kMaxLateral> e{};
+  std::array<Element, 3 * kMaxTaps> e{};
   int n = 0;  // entries used per group (M)
   Lateral() = default;
   Lateral(const Lateral& o) { *this = o; }
@@ -29,28 +63,29 @@ struct Lateral {
     return *this;
   }
   bool operator==(const Lateral& o) const {
-    if (n != o.n) return false;
-    for (int x = 0; x < 3 * n; ++x)  // (entries differ in their first bytes, the value and tag, as a rule)
-      if (!(e[size_t(x)] == o.e[size_t(x)])) return false;
-    return true;
+    return n == o.n && std::memcmp(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element)) == 0;
   }
 };
 
-// A memory request of the address generator to one bank: the index to read (equation 11) and
-// the coordinates of the voxel, which travel with the data as its sheared position.
-struct BankRequest {
-  bool read = false;
-  int64_t index = 0;
-  Element coords;
-};
-
 inline std::ostream& operator<<(std::ostream& os, const Element& e) {
-  return os << "{v=" << e.v << " at=(" << e.vi << "," << e.vr << "," << e.vk << ")}";
+  return os << "{v=" << e.v << " slot=(" << e.si << "," << e.sj << "," << e.k << ")}";
 }
 inline std::ostream& operator<<(std::ostream& os, const Lateral&) { return os << "{lateral}"; }
-inline void sc_trace(sc_core::sc_trace_file* tf, const Element& e, const std::string& n) {
-  sc_core::sc_trace(tf, e.v, n + ".v");
+inline std::ostream& operator<<(std::ostream& os, const Accum& a) {
+  return os << "{a=" << a.a << " r=" << a.r << " g=" << a.g << " b=" << a.b << "}";
 }
+inline std::ostream& operator<<(std::ostream& os, const BaseWrite& w) {
+  return os << "{we=" << w.we << " addr=" << w.addr << " " << w.data << "}";
+}
+inline std::ostream& operator<<(std::ostream& os, const SampleTrace& s) {
+  return os << "{valid=" << s.valid << " slot=(" << s.i << "," << s.j << "," << s.k << ") ray=(" << s.u << ","
+            << s.w << ") s=" << s.s << "}";
+}
+// (The waves come from the testbench's wave probe, which reads the blocks' registers by name.)
+inline void sc_trace(sc_core::sc_trace_file*, const Element&, const std::string&) {}
 inline void sc_trace(sc_core::sc_trace_file*, const Lateral&, const std::string&) {}
+inline void sc_trace(sc_core::sc_trace_file*, const Accum&, const std::string&) {}
+inline void sc_trace(sc_core::sc_trace_file*, const BaseWrite&, const std::string&) {}
+inline void sc_trace(sc_core::sc_trace_file*, const SampleTrace&, const std::string&) {}
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

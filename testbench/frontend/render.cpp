@@ -31,7 +31,7 @@ Prepared prepare(const Scene& scene) {
                      "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
   p.fz = factorize(scene.view, d, k.phi(), scene.file);
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
-                    scene.file, scene.hardware.V);
+                    scene.file, scene.hardware.V, std::max(p.fz.base_w, p.fz.base_h));
   return p;
 }
 
@@ -65,19 +65,25 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
         {"stage_bits", f.stage_bits()}, {"rounding", to_string(f.rounding)},
         {"saturation", f.saturate ? "saturate" : "wrap"}}},
   };
-  // What the architecture elaborated from this scene would hold (Table 3 depths; the cycle
-  // and tlm levels report the counts of their elaborated modules instead).
-  const uint64_t V = uint64_t(c.V), Np = uint64_t(c.Np), M = uint64_t(c.M), SB = uint64_t(f.stage_bits());
+  // What the core elaborated for this scene is built with (the cycle and tlm levels report the
+  // counts of their elaborated modules instead).
+  const auto& hw = c.core;
+  const uint64_t Np = uint64_t(c.Np), M = uint64_t(c.M), SB = uint64_t(f.stage_bits());
+  j["config"]["core"] = {{"V_max", hw.V_max}, {"base_max", hw.base_max}, {"folds", hw.folds},
+                         {"stage_bits", hw.stage_bits}, {"dda_bits", hw.dda_bits}, {"weight_bits", hw.weight_bits},
+                         {"weight_table", hw.weight_table}, {"verilog_parameters", hw::verilog_parameters(hw)}};
+  j["config"]["layout"] = c.layout.ext;
   j["resources"] = {
-      {"source", "formula"},
+      {"source", "elaboration parameters"},
       {"multipliers", 3 * M * Np},
       {"adders", 3 * M * Np},
-      {"delay_line_bits", Np * (M > 0 ? M - 1 : 0) * (V / Np + V * V / Np) * SB},
-      {"bank_words", V * V * V / Np},
+      {"delay_line_bits", Np * (M > 0 ? M - 1 : 0) * uint64_t(hw.j_delay_capacity + hw.k_delay_capacity) * SB},
+      {"bank_words", uint64_t(c.layout.bank_words())},
       {"banks", Np},
   };
   j["cycles"] = r.cycles ? json(*r.cycles) : json(nullptr);
-  j["frame_cycles_budget"] = c.frame_reads();
+  j["frame_cycles_budget"] = c.frame_reads(p.fz);
+  j["frame_voxels"] = c.frame_voxels(p.fz);
   j["wall_s"] = r.wall_s;
   j["cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
   j["samples"] = r.samples;

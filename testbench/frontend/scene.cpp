@@ -238,7 +238,7 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   if (sat != "saturate" && sat != "wrap") r.fail("format.saturation", "unknown mode '" + sat + "' (expected saturate or wrap)");
   f.saturate = sat == "saturate";
   f.voxel_bits = v.source == "raw" && v.type == "uint16" ? 16 : 8;
-  f.validate(file);
+  validate_formats(f, file);
   // render options
   s.render.level = r.str("render", "level", "golden-float");
   {

@@ -1,5 +1,5 @@
-// ppconv — fixed-point classification and compositing (format.h steps 5 and 6), shared by
-// golden-fixed and the hardware's rendering pipelines so that both are one implementation.
+// ppconv — golden-fixed's classification and compositing (ARCHITECTURE.md "Fixed-point formats",
+// steps 5 and 6). The core's rendering pipelines have their own (modules/rendering_pipeline).
 #pragma once
 #include <algorithm>
 #include <array>
@@ -14,19 +14,28 @@
 
 namespace ppconv {
 
+// The transfer-function table (format step 5): entry idx holds r, g, b, alpha as unsigned Q1.L,
+// rounded to nearest from the transfer function at scalar idx << (voxel_bits - lut_index). The
+// frame's input: the driver writes it into the core's LUT.
+inline std::vector<std::array<int64_t, 4>> fixed_lut(const Formats& fm, const TransferFunction& tf) {
+  const int shift = fm.voxel_bits - fm.lut_index();
+  std::vector<std::array<int64_t, 4>> lut(size_t(1) << fm.lut_index());
+  const double one = std::ldexp(1.0, fm.lut_bits);
+  for (size_t idx = 0; idx < lut.size(); ++idx) {
+    const double s = double(idx << shift);
+    const auto c = tf.color_at(s);
+    for (int ch = 0; ch < 3; ++ch) lut[idx][ch] = std::llround(std::clamp(c[ch], 0.0, 1.0) * one);
+    lut[idx][3] = std::llround(std::clamp(tf.alpha_at(s), 0.0, 1.0) * one);
+  }
+  return lut;
+}
+
 class FixedCompositor {
  public:
   FixedCompositor(const Formats& fm, const TransferFunction& tf, int base_w, int base_h)
       : fm_(fm), w_(base_w), h_(base_h), acc_a_(size_t(base_w) * base_h, 0), acc_c_(size_t(base_w) * base_h, {0, 0, 0}) {
     shift_ = fm.voxel_bits - fm.lut_index();
-    lut_.resize(size_t(1) << fm.lut_index());
-    const double one = std::ldexp(1.0, fm.lut_bits);
-    for (size_t idx = 0; idx < lut_.size(); ++idx) {
-      const double s = double(idx << shift_);
-      const auto c = tf.color_at(s);
-      for (int ch = 0; ch < 3; ++ch) lut_[idx][ch] = std::llround(std::clamp(c[ch], 0.0, 1.0) * one);
-      lut_[idx][3] = std::llround(std::clamp(tf.alpha_at(s), 0.0, 1.0) * one);
-    }
+    lut_ = fixed_lut(fm, tf);
   }
   // Composites sample s (already clamped to the voxel range) behind what ray (u, w) holds.
   void composite(int u, int w, int s) {

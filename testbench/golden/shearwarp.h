@@ -34,8 +34,9 @@ struct FixedSampleSink {
   virtual void sample(int i, int j, int k, int u, int w, int s) = 0;
 };
 
+// border: also the slots outside [0, N) whose taps touch the volume (along i and j).
 ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kernel, const Formats& fm,
-                                const TransferFunction& tf, FixedSampleSink* sink = nullptr);
+                                const TransferFunction& tf, FixedSampleSink* sink = nullptr, bool border = false);
 
 // The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
 Image warp_to_final(const Image& base, const Factorization& fz, int width, int height);

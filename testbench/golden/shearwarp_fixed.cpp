@@ -1,4 +1,5 @@
-// golden-fixed: bit-exact with the hardware (format.h), slot by slot.
+// golden-fixed: what the hardware computes (ARCHITECTURE.md "Fixed-point formats"), slot by slot,
+// in golden's own integer code.
 #include <algorithm>
 #include <vector>
 
@@ -9,7 +10,7 @@
 namespace ppconv {
 
 ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kr, const Formats& fm,
-                                const TransferFunction& tf, FixedSampleSink* sink) {
+                                const TransferFunction& tf, FixedSampleSink* sink, bool border) {
   const int M = kr.M, off = kr.first_tap_offset();
   const int Ni = fz.Ni, Nj = fz.Nj, Nk = fz.Nk;
   const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
@@ -23,54 +24,60 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
   const long st_k = fz.mirror_k ? -stride[fz.axis_k] : stride[fz.axis_k];
   const long k_origin = fz.mirror_k ? long(fz.Nk - 1) * stride[fz.axis_k] : 0;
 
-  const size_t slot_n = size_t(Ni) * Nj;
+  // The slots served along i and j: [0, N), or with the border slots every slot whose taps
+  // (slot + off .. slot + off + M - 1) touch the volume, [-(M - 1 + off), N - 1 - off].
+  const int lo = border ? -(M - 1 + off) : 0, hi_add = border ? -off : 0;
+  const int si_n = Ni - lo + hi_add, sj_n = Nj - lo + hi_add;  // slots along i and j
+  const size_t slot_n = size_t(si_n) * size_t(sj_n);
   const int ahead = M - 1 + off;  // slices of b needed past k
   std::vector<std::vector<int64_t>> ring(M, std::vector<int64_t>(slot_n, 0));
   std::vector<std::vector<SlotRay>> ri(M), rj(M);
   std::vector<SliceDDA> dda(M);
-  std::vector<int64_t> a(slot_n);
-  std::vector<int> wi(size_t(Ni) * M), wj(size_t(Nj) * M), wk(M);
+  std::vector<int64_t> a(size_t(Nj) * size_t(si_n));  // a of every i-slot on the volume's rows
+  std::vector<int> wi(size_t(si_n) * M), wj(size_t(sj_n) * M), wk(M);
 
   for (int kp = 0; kp < Nk + ahead; ++kp) {
     if (kp < Nk) {
       const int rs = kp % M;
       const SliceDDA s = slice_dda(fz, kr, F, kp);
       dda[rs] = s;
-      ri[rs].resize(Ni);
-      rj[rs].resize(Nj);
-      for (int i = 0; i < Ni; ++i) {
-        ri[rs][i] = slot_ray(s, s.T0i, i, P);
-        fixed_weights(kr, ri[rs][i].phase, P, s.inv_sigma(), W, &wi[size_t(i) * M]);
+      ri[rs].resize(size_t(si_n));
+      rj[rs].resize(size_t(sj_n));
+      for (int x = 0; x < si_n; ++x) {
+        ri[rs][size_t(x)] = slot_ray(s, s.T0i, lo + x, P);
+        fixed_weights(kr, ri[rs][size_t(x)].phase, P, s.inv_sigma(), W, &wi[size_t(x) * M]);
       }
-      for (int j = 0; j < Nj; ++j) {
-        rj[rs][j] = slot_ray(s, s.T0j, j, P);
-        fixed_weights(kr, rj[rs][j].phase, P, s.inv_sigma(), W, &wj[size_t(j) * M]);
+      for (int y = 0; y < sj_n; ++y) {
+        rj[rs][size_t(y)] = slot_ray(s, s.T0j, lo + y, P);
+        fixed_weights(kr, rj[rs][size_t(y)].phase, P, s.inv_sigma(), W, &wj[size_t(y) * M]);
       }
-      // i-pass
+      // i-pass: every i-slot on every row of the volume
       const long kbase = k_origin + long(kp) * st_k;
       for (int j = 0; j < Nj; ++j) {
         const long rbase = kbase + long(j) * st_j;
-        for (int i = 0; i < Ni; ++i) {
+        for (int x = 0; x < si_n; ++x) {
+          const int i = lo + x;
           int64_t sum = 0;
-          const int* w = &wi[size_t(i) * M];
+          const int* w = &wi[size_t(x) * M];
           for (int l = 0; l < M; ++l) {
             const int ii = i + off + l;
-            if (ii >= 0 && ii < Ni) sum += int64_t(w[l]) * vol.data[rbase + long(ii) * st_i];
+            if (ii >= 0 && ii < Ni) sum += int64_t(w[l]) * vol.data[size_t(rbase + long(ii) * st_i)];
           }
-          a[size_t(j) * Ni + i] = fit_signed(round_shift(sum, W - G, fm.rounding), SB, fm.saturate);
+          a[size_t(j) * si_n + size_t(x)] = fit_signed(round_shift(sum, W - G, fm.rounding), SB, fm.saturate);
         }
       }
-      // j-pass
-      auto& b = ring[rs];
-      for (int j = 0; j < Nj; ++j) {
-        const int* w = &wj[size_t(j) * M];
-        for (int i = 0; i < Ni; ++i) {
+      // j-pass: every j-slot, from the rows of the volume its taps touch
+      auto& b = ring[size_t(rs)];
+      for (int y = 0; y < sj_n; ++y) {
+        const int j = lo + y;
+        const int* w = &wj[size_t(y) * M];
+        for (int x = 0; x < si_n; ++x) {
           int64_t sum = 0;
           for (int m = 0; m < M; ++m) {
             const int jj = j + off + m;
-            if (jj >= 0 && jj < Nj) sum += int64_t(w[m]) * a[size_t(jj) * Ni + i];
+            if (jj >= 0 && jj < Nj) sum += int64_t(w[m]) * a[size_t(jj) * si_n + size_t(x)];
           }
-          b[size_t(j) * Ni + i] = fit_signed(round_shift(sum, W, fm.rounding), SB, fm.saturate);
+          b[size_t(y) * si_n + size_t(x)] = fit_signed(round_shift(sum, W, fm.rounding), SB, fm.saturate);
         }
       }
     }
@@ -78,23 +85,24 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
     if (k < 0) continue;
     // k-pass and compositing of slice k
     const int ks = k % M;
-    fixed_weights(kr, k_phase(kr, P), P, dda[ks].inv_sigma(), W, wk.data());
-    for (int j = 0; j < Nj; ++j) {
-      const SlotRay& ry = rj[ks][j];
+    fixed_weights(kr, k_phase(kr, P), P, dda[size_t(ks)].inv_sigma(), W, wk.data());
+    for (int y = 0; y < sj_n; ++y) {
+      const SlotRay& ry = rj[size_t(ks)][size_t(y)];
       if (!ry.enabled) continue;
-      for (int i = 0; i < Ni; ++i) {
-        const SlotRay& rx = ri[ks][i];
+      for (int x = 0; x < si_n; ++x) {
+        const SlotRay& rx = ri[size_t(ks)][size_t(x)];
         if (!rx.enabled) continue;
         int64_t sum = 0;
         for (int n = 0; n < M; ++n) {
           const int kk = k + off + n;
-          if (kk >= 0 && kk < Nk) sum += int64_t(wk[n]) * ring[kk % M][size_t(j) * Ni + i];
+          if (kk >= 0 && kk < Nk) sum += int64_t(wk[size_t(n)]) * ring[size_t(kk % M)][size_t(y) * si_n + size_t(x)];
         }
         const int s = int(std::clamp<int64_t>(round_shift(sum, W + G, fm.rounding), 0, vmax));
-        if (rx.ray < 0 || rx.ray >= fz.base_w || ry.ray < 0 || ry.ray >= fz.base_h) continue;  // cannot happen
+        // (a ray off the base plane: disabled, as the core's enable logic does)
+        if (rx.ray < 0 || rx.ray >= fz.base_w || ry.ray < 0 || ry.ray >= fz.base_h) continue;
         ++res.samples;
         const int u = int(rx.ray), w = int(ry.ray);
-        if (sink) sink->sample(i, j, k, u, w, s);
+        if (sink) sink->sample(lo + x, lo + y, k, u, w, s);
         comp.composite(u, w, s);
       }
     }

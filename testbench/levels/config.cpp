@@ -7,32 +7,44 @@
 namespace ppconv {
 
 Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& kernel, const Formats& fmt,
-                 int pipelines, double memory_cycle_ns, const std::string& file, int V) {
+                 int pipelines, double memory_cycle_ns, const std::string& file, int V, int base_max, bool border) {
   Config c;
   c.dims = dims;
-  if (pipelines < 1 || pipelines > 256)
-    throw InputError(file, "hardware.pipelines", std::to_string(pipelines) + " is out of range 1..256");
+  if (pipelines < 1 || pipelines > 64 || (pipelines & (pipelines - 1)) != 0)
+    throw InputError(file, "hardware.pipelines",
+                     std::to_string(pipelines) + " is not a power of two from 1 to 64 (the address generator and the "
+                                                 "deskew divide by N_p with shifts)");
   if (!(memory_cycle_ns > 0) || memory_cycle_ns > 1e6)
     throw InputError(file, "hardware.memory_cycle_ns", "must be a positive number of ns");
   c.Np = pipelines;
-  const int side = std::max({dims[0], dims[1], dims[2]});
-  c.V = V ? V : (side + pipelines - 1) / pipelines * pipelines;
+  c.M = kernel.M;
+  c.kernel = kernel;
+  c.border = border;
+  c.layout = Layout::for_volume(dims, pipelines, kernel.M, border);
+  const int side = *std::max_element(c.layout.ext.begin(), c.layout.ext.end());
+  c.V = V ? V : side;
   if (c.V < side)
-    throw InputError(file, "hardware.V", "V = " + std::to_string(c.V) + " is smaller than the volume's largest side " +
+    throw InputError(file, "hardware.V", "V = " + std::to_string(c.V) + " is smaller than the volume's largest stored side " +
                                              std::to_string(side));
   if (c.V > 1024) throw InputError(file, "hardware.V", "V = " + std::to_string(c.V) + " is out of range (at most 1024)");
   if (c.V % c.Np != 0)
-    throw InputError(file, "hardware.pipelines", "N_p = " + std::to_string(c.Np) + " does not divide the padded V = " +
+    throw InputError(file, "hardware.pipelines", "N_p = " + std::to_string(c.Np) + " does not divide V = " +
                                                      std::to_string(c.V));
-  c.M = kernel.M;
-  c.kernel = kernel;
-  c.fmt = fmt;
-  c.fmt.voxel_bits = voxel_bits;
-  c.fmt.dda_frac_bits = fmt.dda_bits(c.V, c.M);
+  hw::CoreRequest req;
+  req.pipelines = pipelines;
+  req.taps = std::min(kernel.M, hw::kMaxTaps);
+  req.max_side = c.V;
+  req.max_base = std::max(1, base_max);
+  req.formats = fmt;
+  req.formats.voxel_bits = voxel_bits;
+  req.weight_table = kernel.antialiasing();
+  try {
+    c.core = hw::derive_core_params(req);
+  } catch (const hw::ParamError& e) {
+    throw InputError(file, e.field(), e.what());
+  }
+  c.fmt = c.core.fmt;
   c.memory_cycle_ns = memory_cycle_ns;
-  if (c.fmt.dda_frac_bits > 30)
-    throw InputError(file, "format.dda_frac_bits", "auto value " + std::to_string(c.fmt.dda_frac_bits) +
-                                                       " exceeds 30 (V or M too large)");
   return c;
 }
 

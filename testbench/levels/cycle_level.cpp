@@ -1,109 +1,193 @@
 #include "levels/cycle_level.h"
 
-#include "levels/levels.h"
-
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <sstream>
+#include <memory>
 
-#include "golden/shearwarp.h"
-#include "modules/top.h"
+#include "cosim/cosim.h"
+#include "golden/error.h"
+#include "levels/host.h"
+#include "levels/levels.h"
+#include "modules/system.h"
 
 namespace ppconv {
 namespace {
 
-using namespace arch;
+using namespace hw;
 
-// golden-fixed's samples by slot, for the checker (the golden model behind a small interface).
-struct Expected : FixedSampleSink {
-  int Ni, Nj;
-  std::vector<int32_t> s;  // -1: no sample
-  std::vector<int32_t> uw;
-  Expected(int ni, int nj, int nk) : Ni(ni), Nj(nj), s(size_t(ni) * nj * nk, -1), uw(size_t(ni) * nj * nk, 0) {}
-  size_t at(int i, int j, int k) const { return (size_t(k) * Nj + j) * Ni + i; }
-  void sample(int i, int j, int k, int u, int w, int v) override {
-    s[at(i, j, k)] = v;
-    uw[at(i, j, k)] = (w << 16) | u;
-  }
-};
-
-// The checker watches the deskew output: a monitor of the testbench, not part of the core.
-class Checker : public sc_core::sc_module {
+// The checker's monitor: it watches the core's sample trace port and base-plane writes and steps
+// the cross-checker with what it saw (the core never knows).
+class Monitor : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  Checker(sc_core::sc_module_name n, Top& top, Expected* e) : sc_module(n), top_(top), geo_(top.geo), exp_(e) {
-    SC_HAS_PROCESS(Checker);
+  Monitor(sc_core::sc_module_name n, System& sys) : sc_module(n), sys_(sys) {
+    SC_HAS_PROCESS(Monitor);
     SC_METHOD(tick);
     sensitive << clk.pos();
     dont_initialize();
   }
+  Cosim* cosim = nullptr;  // the frame's checker (null between frames)
+  long frame_start_edge = 0;
   bool mismatch = false;
-  std::string message;
-  uint64_t checked = 0;
 
  private:
   void tick() {
-    for (int n = 0; n < geo_.Np && !mismatch; ++n) {
-      const Lane lane = Lane::unpack(top_.lane_slot[size_t(n)].read(), top_.lane_sample[size_t(n)].read());
-      if (!lane.en) continue;
-      const int i = lane.i, j = lane.j, k = lane.k, u = lane.u, w = lane.w;
-      const int64_t v = lane.s;
-      ++checked;
-      const bool inside = i >= 0 && j >= 0 && k >= 0 && i < geo_.N[kI] && j < geo_.N[kJ] && k < geo_.N[kK];
-      const size_t at = inside ? exp_->at(i, j, k) : 0;
-      const int32_t want = inside ? exp_->s[at] : -1;
-      const int32_t want_uw = inside ? exp_->uw[at] : 0;
-      if (want != v || want_uw != ((w << 16) | u)) {
-        std::ostringstream os;
-        os << "rendering pipeline " << n << " sample (i,j,k)=(" << i << "," << j << "," << k << ") cycle " << cycle_
-           << ": expected ";
-        if (want == -2) os << "no second sample (already seen)";
-        else if (want < 0) os << "no sample";
-        else os << "0x" << std::hex << want << std::dec << " ray (" << (want_uw & 0xffff) << "," << (want_uw >> 16) << ")";
-        os << ", got 0x" << std::hex << v << std::dec << " ray (" << u << "," << w << ")";
-        message = os.str();
-        mismatch = true;
-        sc_core::sc_stop();
-      } else {
-        exp_->s[at] = -2;  // seen
+    const long cycle = edge_++ - frame_start_edge;
+    if (!cosim || mismatch) return;
+    for (int n = 0; n < sys_.core.params().Np; ++n) {
+      const SampleTrace& s = sys_.smp[size_t(n)].read();
+      if (s.valid && !cosim->step_sample({n, s.i, s.j, s.k, s.u, s.w, int64_t(s.s)}, cycle)) mismatch = true;
+      const BaseWrite& w = sys_.bp_wreq[size_t(n)].read();
+      if (w.we && !cosim->step_write({n, w.addr, w.data.a, w.data.r, w.data.g, w.data.b}, cycle)) mismatch = true;
+    }
+    if (mismatch) sc_core::sc_stop();
+  }
+  System& sys_;
+  long edge_ = 0;
+};
+
+// What was elaborated, counted from the modules: multipliers and adders (one each per stage),
+// delay-line bits at their capacity, bank words.
+nlohmann::json resources(const System& sys) {
+  const CoreParams& P = sys.core.params();
+  uint64_t mults = 0, adders = 0, delay_bits = 0, delay_lines = 0, words = 0;
+  for (const auto& pp : sys.core.pipe)
+    for (int a = 0; a < 3; ++a) {
+      const ConvolutionGroup& g = pp.group(Axis(a));
+      // element widths: voxels into the i group, stage registers after it
+      const uint64_t in_bits = uint64_t(a == kI ? P.voxel_bits : P.stage_bits);
+      const uint64_t sum_bits = uint64_t(P.stage_bits + P.weight_bits + 2);
+      mults += uint64_t(g.taps());
+      adders += uint64_t(g.taps());
+      delay_bits += uint64_t(P.folds) * in_bits;  // the own element's folding delays
+      for (int s = 0; s < g.taps(); ++s) {
+        if (s >= 1) {
+          delay_bits += uint64_t(g.stage(s).left_folding_delay().capacity()) * in_bits + uint64_t(2 * P.folds) * in_bits;
+          ++delay_lines;
+        }
+        if (s + 1 < g.taps()) {
+          delay_bits += uint64_t(g.stage_delay(s).capacity()) * sum_bits;
+          delay_lines += g.stage_delay(s).capacity() > 0;
+        }
       }
     }
-    ++cycle_;
+  for (const auto& b : sys.bank) words += b.size();
+  return {{"source", "elaborated modules"}, {"multipliers", mults}, {"adders", adders},
+          {"delay_line_bits", delay_bits}, {"delay_lines", delay_lines}, {"bank_words", words},
+          {"banks", P.Np}, {"bank_word_bits", P.voxel_bits}, {"pipelines", P.Np},
+          {"lut_entries", P.lut_entries}, {"slice_table_entries", P.slice_table_depth},
+          {"weight_table_words", P.weight_table_words}};
+}
+
+FrameProgram program(const Prepared& p, const CoreParams& params, Fault fault) {
+  FrameSpec fs;
+  fs.core = &params;
+  fs.layout = p.cfg.layout;
+  fs.fz = &p.fz;
+  fs.kernel = p.cfg.kernel;
+  fs.transfer = &p.transfer;
+  fs.border = p.cfg.border;
+  fs.fault = fault;
+  try {
+    return program_frame(fs);
+  } catch (const DriverError& e) {
+    throw InputError(p.source, e.field(), e.what());
   }
-  Top& top_;
-  const Geometry& geo_;
-  Expected* exp_;
-  long cycle_ = 0;
-};
+}
 
 }  // namespace
 
-CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
+CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const CycleOptions& opt) {
   CycleResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  Top top("top", p, {}, opt.mutation);
-  std::unique_ptr<Expected> exp;
-  std::unique_ptr<Checker> checker;
-  uint64_t golden_samples = 0;
-  Image golden_base;
-  if (opt.cross_check) {
-    exp = std::make_unique<Expected>(p.fz.Ni, p.fz.Nj, p.fz.Nk);
-    auto g = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, exp.get());
-    golden_samples = g.samples;
-    golden_base = std::move(g.baseplane);
-    checker = std::make_unique<Checker>("checker", top, exp.get());
-    checker->clk(top.clk);
+  const Prepared& p0 = *frames.front();
+  for (const Prepared* p : frames)
+    if (p->cfg.M > kMaxTaps)
+      throw InputError(p->source, p->cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
+                       "M = " + std::to_string(p->cfg.M) + " exceeds the cycle level's " + std::to_string(kMaxTaps) + " taps");
+  // The core for the largest base plane of the frames (the other parameters are the scene's).
+  CoreParams params = p0.cfg.core;
+  int base_max = 1;
+  size_t base_words = 1;
+  for (const Prepared* p : frames) {
+    base_max = std::max({base_max, p->fz.base_w, p->fz.base_h});
+    base_words = std::max(base_words, size_t(p->fz.base_w) * size_t(p->fz.base_h));
   }
+  if (base_max > params.base_max) {
+    CoreRequest req;
+    req.pipelines = params.Np;
+    req.taps = params.M;
+    req.max_side = params.V_max;
+    req.max_base = base_max;
+    req.formats = params.fmt;
+    req.weight_table = params.weight_table;
+    params = derive_core_params(req);
+  }
+  std::vector<Host::Frame> progs;
+  long bound = 2;
+  for (const Prepared* p : frames) {
+    Host::Frame f;
+    f.program = program(*p, params, opt.fault);
+    f.base_w = p->fz.base_w;
+    f.base_h = p->fz.base_h;
+    // a frame ends within its writes, preamble, reads and the pipeline's longest drain
+    bound += long(f.program.writes.size()) + 2 + f.program.get(PREAMBLE) + f.program.read_cycles() + 64 +
+             3L * params.M * (1 + params.k_delay_capacity + params.j_delay_capacity);
+    progs.push_back(std::move(f));
+  }
+  if (opt.max_cycles >= 0) bound = opt.max_cycles;
+
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  sc_core::sc_clock clk("clk", sc_core::sc_time(p0.cfg.memory_cycle_ns, sc_core::SC_NS));
+  CoreOptions copt;
+  copt.side_band = opt.side_band;
+  System sys("top", params, size_t(p0.cfg.layout.bank_words()), base_words, copt);
+  sys.clk_i(clk);
+  {
+    std::vector<uint16_t*> banks;
+    for (auto& b : sys.bank) banks.push_back(&b.word(0));
+    load_banks(p0.volume, p0.cfg.layout, banks);
+  }
+  Host host("host", sys, std::move(progs), bound);
+  host.clk(clk);
+  Monitor mon("checker", sys);
+  mon.clk(clk);
+  std::unique_ptr<Cosim> cosim;
+  std::vector<CycleFrame> out(frames.size());
+  host.on_start = [&](int f) {
+    mon.frame_start_edge = host.edge();
+    if (!opt.cross_check) return;
+    CosimFrame cf;
+    const Prepared& p = *frames[size_t(f)];
+    cf.volume = &p.volume;
+    cf.fz = &p.fz;
+    cf.kernel = p.cfg.kernel;
+    cf.fmt = p.cfg.fmt;
+    cf.transfer = &p.transfer;
+    cf.border = p.cfg.border;
+    cosim = make_golden_fixed_cosim(cf);
+    mon.cosim = cosim.get();
+  };
+  host.on_end = [&](int f) {
+    CycleFrame& o = out[size_t(f)];
+    const Host::Frame& hf = host.frames()[size_t(f)];
+    o.samples = sys.core.rendering.samples();
+    if (cosim && !mon.mismatch && !cosim->end_frame(hf.baseplane, o.samples)) mon.mismatch = true;
+    if (cosim && !cosim->errors().empty()) {
+      o.mismatch = true;
+      o.first_mismatch = cosim->errors().front();
+    }
+    mon.cosim = nullptr;
+  };
   std::unique_ptr<WaveProbe> probe;
   if (!opt.waves.path.empty()) {
-    probe = std::make_unique<WaveProbe>("waves", top, opt.waves, p.cfg.memory_cycle_ns);
-    probe->clk(top.clk);
+    probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
+    probe->clk(clk);
   }
-  r.resources = top.resources();
-  const long bound = opt.max_cycles >= 0 ? opt.max_cycles : top.frame_cycles_bound();
+  r.resources = resources(sys);
   const auto ts = std::chrono::steady_clock::now();
-  const sc_core::sc_time cycle(p.cfg.memory_cycle_ns, sc_core::SC_NS);
+  const sc_core::sc_time cycle(p0.cfg.memory_cycle_ns, sc_core::SC_NS);
   if (opt.progress && bound > 1000000) {
     // in tenths, so that a long frame says how far it is (sc_start continues where it stopped)
     long done = 0;
@@ -112,50 +196,42 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
       sc_core::sc_start(cycle * double(upto - done));
       done = upto;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-      std::fprintf(stderr, "ppconv: cycle: %3d%% (%ld of %ld cycles, %.1f s)\n", part * 10, done, bound, s);
+      std::fprintf(stderr, "ppconv: cycle: %3d%% (%ld of at most %ld cycles, %.1f s)\n", part * 10, done, bound, s);
     }
   } else {
-    sc_core::sc_start(cycle * double(bound));
+    sc_core::sc_start(cycle * double(bound + 1));
   }
   r.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-  r.baseplane = top.compositor->baseplane().image();
-  r.samples = top.compositor->samples();
-  r.read_cycles = long(top.geo.read_cycles());
-  r.preamble = top.geo.preamble_cycles();
-  // The frame ends when the chains of its last read have left the deskew and been composited
-  // (the compositor takes them one cycle later); cycles count from the first clock edge, the
-  // address generator's first request.
-  if (top.deskew.frame_end() < 0 && opt.max_cycles < 0) {
-    r.mismatch = true;
-    r.first_mismatch = "the frame did not end within " + std::to_string(bound) + " cycles";
-  }
-  r.cycles = top.deskew.frame_end() + 2;
-  if (top.compositor->last_cycle() >= r.cycles) r.cycles = top.compositor->last_cycle() + 1;  // cannot happen
-  r.latency = r.cycles - r.read_cycles;
-  if (checker) {
-    r.mismatch = checker->mismatch;
-    r.first_mismatch = checker->message;
-    if (!r.mismatch && opt.max_cycles < 0) {
-      if (r.samples != golden_samples) {
-        r.mismatch = true;
-        r.first_mismatch = "the frame composited " + std::to_string(r.samples) + " samples, golden-fixed " +
-                           std::to_string(golden_samples);
-        for (size_t i = 0; i < exp->s.size(); ++i)
-          if (exp->s[i] >= 0) {
-            const int Ni = p.fz.Ni, Nj = p.fz.Nj;
-            r.first_mismatch += "; first missing (i,j,k)=(" + std::to_string(i % Ni) + "," + std::to_string((i / Ni) % Nj) +
-                                "," + std::to_string(i / (size_t(Ni) * Nj)) + ")";
-            break;
-          }
-      } else {
-        const ImageError e = compare_images(r.baseplane, golden_base);
-        if (e.max_abs != 0) {
-          r.mismatch = true;
-          r.first_mismatch = "base plane differs from golden-fixed (max abs " + std::to_string(e.max_abs) + ")";
-        }
+  for (size_t f = 0; f < frames.size(); ++f) {
+    CycleFrame& o = out[f];
+    const Host::Frame& hf = host.frames()[f];
+    o.baseplane = hf.baseplane;
+    o.voxels = frames[f]->cfg.frame_voxels(frames[f]->fz);
+    o.row_cycles = hf.program.get(ROW_CYCLES);
+    o.slice_cycles = hf.program.get(SLICE_CYCLES);
+    o.preamble = hf.program.get(PREAMBLE);
+    if (hf.done < 0) {
+      if (opt.max_cycles < 0 && !o.mismatch && !mon.mismatch) {
+        o.mismatch = true;
+        o.first_mismatch = "the frame did not end within " + std::to_string(bound) + " cycles";
       }
+      continue;
     }
+    o.cycles = hf.cycles();
+    o.register_write_cycles = hf.register_write_cycles();
+    o.stream_cycles = hf.stream_cycles();
+    o.read_cycles = long(hf.reads_after - hf.reads_before) / params.Np;
+    o.latency = o.stream_cycles - o.read_cycles;
   }
+  if (mon.mismatch && cosim && !cosim->errors().empty()) {
+    // stopped inside a frame: the frame that was running
+    const int f = std::min(host.frame_index(), int(frames.size()) - 1);
+    out[size_t(f)].mismatch = true;
+    out[size_t(f)].first_mismatch = cosim->errors().front();
+  }
+  for (const auto& o : out)
+    if (o.mismatch && !r.mismatch) r.mismatch = true, r.first_mismatch = o.first_mismatch;
+  r.frames = std::move(out);
   if (probe) {
     r.wave_signals = probe->signals();
     r.gtkw = probe->finish();
@@ -167,36 +243,40 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) {
   return r;
 }
 
-}  // namespace ppconv
-
-namespace ppconv {
+CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) { return run_cycle_frames({&p}, opt); }
 
 RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
-  {
-    const CycleResult c = run_cycle_level(p, opt);
-    RenderRun r;
-    r.baseplane = c.baseplane;
-    r.samples = c.samples;
-    r.cycles = c.cycles;
-    r.wall_s = c.wall_s;
-    r.extra["frame"] = {{"read_cycles", c.read_cycles},
-                        {"preamble_cycles", c.preamble},
-                        {"latency_L", c.latency},
-                        {"formula", "cycles = V^3/N_p + L"}};
-    r.extra["cross_check"] = {{"against", "golden-fixed"},
-                              {"observation", "every enabled sample at the deskew output, every base-plane pixel"},
-                              {"result", c.mismatch ? "mismatch" : "bit-exact"},
-                              {"first_mismatch", c.first_mismatch}};
-    r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
-    r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
-    r.extra["simulated_cycles_per_s"] = c.sim_s > 0 ? double(c.cycles) / c.sim_s : 0.0;
-    r.extra["resources"] = c.resources;
-    if (!c.waves.empty())
-      r.extra["waves"] = {{"dump", c.waves}, {"gtkw", c.gtkw}, {"signals", c.wave_signals},
-                          {"command", "gtkwave " + c.waves + " " + c.gtkw}};
-    if (c.mismatch) r.failure = "cross-check: " + c.first_mismatch;
-    return r;
-  }
+  const CycleResult c = run_cycle_level(p, opt);
+  const CycleFrame& f = c.frame();
+  RenderRun r;
+  r.baseplane = f.baseplane;
+  r.samples = f.samples;
+  r.cycles = f.cycles;
+  r.wall_s = c.wall_s;
+  r.extra["frame"] = {{"register_write_cycles", f.register_write_cycles},
+                      {"stream_cycles", f.stream_cycles},
+                      {"read_cycles", f.read_cycles},
+                      {"voxels", f.voxels},
+                      {"voxels_per_pipeline", f.voxels / uint64_t(p.cfg.Np)},
+                      {"preamble_cycles", f.preamble},
+                      {"latency_L", f.latency},
+                      {"row_cycles", f.row_cycles},
+                      {"slice_cycles", f.slice_cycles},
+                      {"formula", "cycles = register writes + voxels/N_p + L"}};
+  r.extra["cross_check"] = {{"against", "golden-fixed"},
+                            {"observation", "every sample on the core's trace port, every base-plane write, the base plane"},
+                            {"result", c.mismatch ? "mismatch" : "bit-exact"},
+                            {"first_mismatch", c.first_mismatch}};
+  r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
+  r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
+  r.extra["simulated_cycles_per_s"] = c.sim_s > 0 ? double(f.cycles) / c.sim_s : 0.0;
+  r.extra["resources"] = c.resources;
+  if (opt.fault != FAULT_NONE) r.extra["fault"] = fault_name(opt.fault);
+  if (!c.waves.empty())
+    r.extra["waves"] = {{"dump", c.waves}, {"gtkw", c.gtkw}, {"signals", c.wave_signals},
+                        {"command", "gtkwave " + c.waves + " " + c.gtkw}};
+  if (c.mismatch) r.failure = "cross-check: " + c.first_mismatch;
+  return r;
 }
 
 }  // namespace ppconv

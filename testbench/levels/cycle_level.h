@@ -1,36 +1,51 @@
-// ppconv — the cycle level (SPEC section 4): elaborates the architecture's SystemC top from a
-// scene, runs one frame, and in cross-check mode compares every enabled sample at the deskew
-// output and every base-plane pixel with golden-fixed, bit-exact, stopping at the first mismatch.
+// ppconv — the cycle level: elaborates the architecture's SystemC system (ppconv_core between the
+// voxel banks and the base-plane memory) from a scene, programs it through the host's driver, runs
+// frames, and in cross-check mode steps the golden-fixed checker (cosim/cosim.h) with every sample
+// the core's trace port shows and every base-plane write, bit-exact, stopping at the first mismatch.
 // SystemC elaborates once per process: call this once per process.
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "golden/image.h"
 #include "levels/job.h"
 #include "levels/wave_probe.h"
+#include "modules/register_map.h"
 
 namespace ppconv {
 
 struct CycleOptions {
   bool cross_check = true;
-  long max_cycles = -1;  // stop early (tables); -1: the whole frame
-  // Mutations for the regression that must fail (arch_mutation): lengthen or shorten one delay
-  // line, or rotate the skew wrongly. Empty: none.
-  std::string mutation;
+  long max_cycles = -1;  // stop early (tables); -1: until the frames are done
+  hw::Fault fault = hw::FAULT_NONE;  // a fault of the catalogue in the core (--fault)
+  bool side_band = true;             // false: the observation side band cleared at its source
   WaveOptions waves;  // opt-in: --waves FILE.fst [--waves-scope ...] [--waves-window FIRST:LAST]
   bool progress = false;  // progress lines on stderr for frames of over a million cycles
 };
 
-struct CycleResult {
+struct CycleFrame {
   Image baseplane;
   uint64_t samples = 0;
-  long cycles = 0;         // first request to last composited sample, + 1
-  long read_cycles = 0;    // V^3 / N_p
-  long preamble = 0;       // cycles before the first read
-  long latency = 0;        // cycles - read_cycles: the fixed latency L
+  long cycles = 0;                 // the whole frame: its register writes, the stream, the drain
+  long register_write_cycles = 0;  // the register writes and the frame_start cycle
+  long stream_cycles = 0;          // from the core's start to frame_done
+  long read_cycles = 0;            // cycles in which the banks were read (the voxels streamed / N_p)
+  long preamble = 0;               // cycles before the first read
+  long latency = 0;                // stream_cycles - read_cycles: the fixed latency L
+  uint64_t voxels = 0;             // streamed: EXT_I EXT_J N_k
+  long row_cycles = 0, slice_cycles = 0;  // the delays this frame programmed (j-, k-delay)
   bool mismatch = false;
-  std::string first_mismatch;  // "pipe 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
+  std::string first_mismatch;  // "rendering pipeline 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
+};
+
+struct CycleResult {
+  std::vector<CycleFrame> frames;
+  const CycleFrame& frame() const { return frames.front(); }
+  bool mismatch = false;
+  std::string first_mismatch;
   uint64_t sc_errors = 0, sc_warnings = 0;
   double wall_s = 0;
   double sim_s = 0;  // sc_start alone
@@ -39,7 +54,10 @@ struct CycleResult {
   nlohmann::json resources;  // counted from the elaborated modules
 };
 
+// One frame, or several views of one volume back to back in one elaboration (the core built for
+// the largest of them).
 CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt = {});
+CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const CycleOptions& opt = {});
 
 }  // namespace ppconv
 

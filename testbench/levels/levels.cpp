@@ -6,7 +6,6 @@
 
 #include "golden/error.h"
 #include "golden/shearwarp.h"
-#include "levels/tlm_level.h"
 
 namespace ppconv {
 
@@ -29,8 +28,6 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     r.samples = res.samples;
   } else if (level == "raycast") {
     r.final_image = raycast(p.volume, p.fz, p.transfer, p.render, p.view.image_w, p.view.image_h, &r.samples, threads);
-  } else if (level == "tlm") {
-    r = tlm_render_run(p);
   } else if (level == "cycle") {
     r = cycle_render_run(p, opt.cycle);
   } else {

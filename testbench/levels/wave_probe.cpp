@@ -8,67 +8,62 @@
 
 namespace ppconv {
 
-using namespace arch;
+using namespace hw;
 
-WaveProbe::WaveProbe(sc_core::sc_module_name name, Top& top, const WaveOptions& opt, double cycle_ns)
-    : sc_module(name), top_(top), first_(opt.first), w_((std::filesystem::create_directories(
+WaveProbe::WaveProbe(sc_core::sc_module_name name, System& sys, const WaveOptions& opt, double cycle_ns)
+    : sc_module(name), sys_(sys), first_(opt.first), w_((std::filesystem::create_directories(
                                           std::filesystem::absolute(opt.path).parent_path()),
                                       std::make_unique<WaveWriter>(opt.path, cycle_ns))) {
-  const Geometry& g = top.geo;
+  const CoreParams& P = sys.core.params();
   w_->set_scopes(opt.scopes);
   w_->set_window(opt.first, opt.last);
-  const int vb = 40;  // value registers: wide enough for every group's partial sums
-  ag_cycle_ = w_->add_int("top.address_generator.cycle", 32, true);
-  ag_slice_ = w_->add_int("top.address_generator.slice", 16, true);
-  ag_row_ = w_->add_int("top.address_generator.row", 16, true);
-  ag_g_ = w_->add_int("top.address_generator.g", 16, true);
-  if (ag_cycle_ >= 0)
-    gtkw_groups_.push_back({"address generator", {"top.address_generator.cycle", "top.address_generator.slice",
-                                                  "top.address_generator.row", "top.address_generator.g"}});
+  const std::string core = std::string(sys.core.name());
+  const std::string ag = core + ".address_generator";
+  WaveGroup top{"core", {}};
+  auto add = [&](WaveGroup& g, const std::string& n, int bits, bool is_signed) {
+    const int h = bits == 1 ? w_->add_bool(n) : w_->add_int(n, bits, is_signed);
+    if (h >= 0) g.signals.push_back(n);  // the save file names what was dumped
+    return h;
+  };
+  clk_ = add(top, core + ".clk_i", 1, false);
+  start_ = add(top, core + ".frame_start_i", 1, false);
+  done_ = add(top, core + ".frame_done_o", 1, false);
+  ag_cycle_ = add(top, ag + ".cycle", 32, true);
+  ag_slice_ = add(top, ag + ".slice", 16, true);
+  ag_row_ = add(top, ag + ".row", 16, true);
+  ag_g_ = add(top, ag + ".g", 16, true);
+  if (!top.signals.empty()) gtkw_groups_.push_back(top);
+  const int sum_bits = P.stage_bits + P.weight_bits + 4;  // a stage's partial sum before rounding
   const char* gname[3] = {"i_group", "j_group", "k_group"};
-  for (int n = 0; n < g.Np; ++n) {
-    const std::string pb = "top.bank[" + std::to_string(n) + "]";
-    bank_index_.push_back(w_->add_int(pb + ".index", 32, true));
-    bank_data_.push_back(w_->add_int(pb + ".data", 17, false));
-    const std::string pp = "top.pipe[" + std::to_string(n) + "]";
-    sample_.push_back(w_->add_int(pp + ".sample", 17, false));
-    sample_en_.push_back(w_->add_bool(pp + ".sample_en"));
-    lane_.push_back(w_->add_int("top.deskew.lane[" + std::to_string(n) + "]", 18, true));
+  for (int n = 0; n < P.Np; ++n) {
+    const std::string idx = "[" + std::to_string(n) + "]";
+    const std::string pp = core + ".pipe" + idx;
     std::array<GroupHandles, 3> gh;
     for (int a = 0; a < 3; ++a) {
       const std::string base = pp + "." + gname[a] + ".";
-      WaveGroup grp{"pipe[" + std::to_string(n) + "] " + gname[a], {}};
-      auto add = [&](const std::string& leaf, int bits) {
-        const int h = w_->add_int(base + leaf, bits, true);
-        if (h >= 0) grp.signals.push_back(base + leaf);  // the save file names what was dumped
-        return h;
-      };
+      WaveGroup grp{"pipe" + idx + " " + gname[a], {}};
       GroupHandles& h = gh[size_t(a)];
-      h.D = add("W0_D", vb);
-      h.A0 = add("W0_A", 16);
-      h.B0 = add("W0_B", 16);
-      for (int s = 0; s < g.M; ++s) h.c.push_back(add("W" + std::to_string(s) + "_c", vb));
-      for (int s = 0; s + 1 < g.M; ++s) {
-        h.a.push_back(add("W" + std::to_string(s) + "_a", 16));
-        h.b.push_back(add("W" + std::to_string(s) + "_b", 16));
-        h.sel.push_back(add("W" + std::to_string(s) + "_sel", 3));
+      h.D = add(grp, base + "W0_D", a == kI ? P.voxel_bits + 1 : P.stage_bits, true);
+      h.A0 = add(grp, base + "W0_A", P.slot_bits, true);
+      h.B0 = add(grp, base + "W0_B", P.slot_bits, true);
+      for (int s = 0; s < P.M; ++s) h.c.push_back(add(grp, base + "W" + std::to_string(s) + "_c", sum_bits, true));
+      for (int s = 0; s + 1 < P.M; ++s) {
+        h.a.push_back(add(grp, base + "W" + std::to_string(s) + "_a", P.slot_bits, true));
+        h.b.push_back(add(grp, base + "W" + std::to_string(s) + "_b", P.slot_bits, true));
+        h.sel.push_back(add(grp, base + "W" + std::to_string(s) + "_sel", 2, false));
       }
       if (!grp.signals.empty()) gtkw_groups_.push_back(std::move(grp));
     }
     groups_.push_back(gh);
-    WaveGroup io{"pipe[" + std::to_string(n) + "] bank and output", {}};
-    const int hs[4] = {bank_index_.back(), bank_data_.back(), sample_.back(), sample_en_.back()};
-    const std::string names[4] = {pb + ".index", pb + ".data", pp + ".sample", pp + ".sample_en"};
-    for (int x = 0; x < 4; ++x)
-      if (hs[x] >= 0) io.signals.push_back(names[x]);
+    WaveGroup io{"lane" + idx + " ports", {}};
+    bank_req_.push_back(add(io, core + ".bank_req_o" + idx, 32, false));
+    bank_data_.push_back(add(io, core + ".bank_rdata_i" + idx, P.voxel_bits, false));
+    smp_valid_.push_back(add(io, core + ".smp_o" + idx + ".valid", 1, false));
+    smp_s_.push_back(add(io, core + ".smp_o" + idx + ".s", P.voxel_bits, false));
+    bp_we_.push_back(add(io, core + ".bp_wreq_o" + idx + ".we", 1, false));
+    bp_addr_.push_back(add(io, core + ".bp_wreq_o" + idx + ".addr", P.bp_addr_bits + 1, false));
     if (!io.signals.empty()) gtkw_groups_.push_back(std::move(io));
   }
-  comp_samples_ = w_->add_int("top.compositor.samples", 40, false);
-  WaveGroup out{"deskew and compositor", {}};
-  if (comp_samples_ >= 0) out.signals.push_back("top.compositor.samples");
-  for (int n = 0; n < g.Np; ++n)
-    if (lane_[size_t(n)] >= 0) out.signals.push_back("top.deskew.lane[" + std::to_string(n) + "]");
-  if (!out.signals.empty()) gtkw_groups_.push_back(out);
   SC_HAS_PROCESS(WaveProbe);
   SC_METHOD(tick);
   sensitive << clk.neg();
@@ -78,39 +73,42 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, Top& top, const WaveOptions& 
 void WaveProbe::tick() {
   const uint64_t c = cycle_++;
   if (!w_->active(c)) return;  // outside the window: O(1)
-  const Geometry& g = top_.geo;
-  const long t = top_.address_generator->cycle() - 1;  // the request of this cycle
-  const int k = floordiv(t, g.cycles_per_slice);
-  const long in_slice = t - long(k) * g.cycles_per_slice;
-  w_->set(ag_cycle_, t);
-  w_->set(ag_slice_, k);
-  w_->set(ag_row_, in_slice / g.cycles_per_row);
-  w_->set(ag_g_, in_slice % g.cycles_per_row);
-  for (int n = 0; n < g.Np; ++n) {
-    w_->set(bank_index_[size_t(n)], top_.req[size_t(n)].read());
-    w_->set(bank_data_[size_t(n)], top_.voxel[size_t(n)].read());
-    const Element& out = top_.core->sample[size_t(n)].read();
-    w_->set(sample_[size_t(n)], out.v);
-    w_->set(sample_en_[size_t(n)], sample_enabled(g, out));
-    const Lane lane = Lane::unpack(top_.lane_slot[size_t(n)].read(), top_.lane_sample[size_t(n)].read());
-    w_->set(lane_[size_t(n)], lane.en ? int64_t(lane.s) : -1);
+  const CoreParams& P = sys_.core.params();
+  const Core& core = sys_.core;
+  w_->set(clk_, int64_t(1));
+  w_->set(start_, int64_t(sys_.frame_start.read()));
+  w_->set(done_, int64_t(sys_.frame_done.read()));
+  const auto& ag = core.address_generator;
+  w_->set(ag_cycle_, ag.cycle() - 1);
+  w_->set(ag_slice_, ag.slice());
+  w_->set(ag_row_, ag.row());
+  w_->set(ag_g_, ag.g());
+  for (int n = 0; n < P.Np; ++n) {
+    const size_t i = size_t(n);
+    w_->set(bank_req_[i], sys_.bank_req[i].read());
+    w_->set(bank_data_[i], sys_.bank_rdata[i].read());
+    const SampleTrace& s = sys_.smp[i].read();
+    w_->set(smp_valid_[i], int64_t(s.valid));
+    w_->set(smp_s_[i], int64_t(s.s));
+    const BaseWrite& bw = sys_.bp_wreq[i].read();
+    w_->set(bp_we_[i], int64_t(bw.we));
+    w_->set(bp_addr_[i], int64_t(bw.addr));
     for (int a = 0; a < 3; ++a) {
-      const ConvolutionGroup& grp = top_.pipe[size_t(n)].group(Axis(a));
-      const GroupHandles& h = groups_[size_t(n)][size_t(a)];
-      auto slot = [&](const Element& e) { return a == kI ? slot_i(g, e) : a == kJ ? slot_j(g, e) : slot_k(e); };
-      auto where = [&](const Element& e) { return a == kI ? g.real(e.vi) : a == kJ ? g.real(e.vr) : e.vk; };
+      const ConvolutionGroup& grp = core.pipe[i].group(Axis(a));
+      const GroupHandles& h = groups_[i][size_t(a)];
+      auto slot = [&](const Element& e) { return a == kI ? e.si : a == kJ ? e.sj : e.k; };
+      auto where = [&](const Element& e) { return a == kI ? e.vi : a == kJ ? e.vr : e.vk; };
       w_->set(h.D, grp.own_delayed().v);
       w_->set(h.A0, slot(grp.chain0()));
       w_->set(h.B0, where(grp.own_delayed()));
-      for (int s = 0; s < g.M; ++s) w_->set(h.c[size_t(s)], grp.partial(s).v);
-      for (int s = 0; s + 1 < g.M; ++s) {
-        w_->set(h.a[size_t(s)], slot(grp.partial(s)));
-        w_->set(h.b[size_t(s)], where(grp.tap(s + 1)));
-        w_->set(h.sel[size_t(s)], int(grp.tap_path(s + 1)));
+      for (int st = 0; st < P.M; ++st) w_->set(h.c[size_t(st)], grp.partial(st).v);
+      for (int st = 0; st + 1 < P.M; ++st) {
+        w_->set(h.a[size_t(st)], slot(grp.partial(st)));
+        w_->set(h.b[size_t(st)], where(grp.tap(st + 1)));
+        w_->set(h.sel[size_t(st)], int(grp.tap_path(st + 1)));
       }
     }
   }
-  w_->set(comp_samples_, int64_t(top_.compositor->samples()));
   w_->sample(c);
 }
 

@@ -1,24 +1,26 @@
-// ppconv — opt-in, scoped and windowed waves of the cycle level (PRACTICES 5): a monitor of the
-// testbench that samples the architecture's registers once a cycle and writes the changes to an
-// FST (or VCD) dump, with signals named as in the paper's figures and tables:
-//   top.address_generator.{cycle, slice, row, g}
-//   top.bank[n].{index, data}
-//   top.pipe[n].{i_group, j_group, k_group}.{W0_D, W0_A, W0_B, W<s>_c, W<s>_a, W<s>_b, W<s>_sel}
+// ppconv — opt-in, scoped and windowed waves of the cycle level: a monitor of the testbench that
+// samples the architecture's registers and the core's ports once a cycle and writes the changes to
+// an FST (or VCD) dump, with paths derived from the SystemC object names and the registers named
+// as in the paper's figures and tables:
+//   top.core.{clk_i, frame_start_i, frame_done_o}, top.core.bank_req_o[n], top.core.bank_rdata_i[n],
+//   top.core.smp_o[n].{valid, s}, top.core.bp_wreq_o[n].{we, addr}
+//   top.core.address_generator.{cycle, slice, row, g}
+//   top.core.pipe[n].{i_group, j_group, k_group}.{W0_D, W0_A, W0_B, W<s>_c, W<s>_a, W<s>_b, W<s>_sel}
 //     W0_D: the stage-0 operand (the element after the folding delay); W<s>_c: stage s's
 //     partial sum; W0_A / W0_B: resampling position (the slot the chain serves) and sheared
 //     position (where its own element lies) entering stage 0; W<s>_a / W<s>_b: the same for the
 //     operand of stage s + 1 (the tap that came over the ring); W<s>_sel: its folding selector
 //     (0 direct through the folding delay, 1 folded, 2 left-folded)
-//   top.pipe[n].sample, top.pipe[n].sample_en, top.deskew.lane[n], top.compositor.samples
 // A dump's size follows the window and the scope, not the frame.
 #pragma once
 #include <systemc>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "modules/top.h"
+#include "modules/system.h"
 #include "support/wave_writer.h"
 
 namespace ppconv {
@@ -32,7 +34,7 @@ struct WaveOptions {
 class WaveProbe : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
-  WaveProbe(sc_core::sc_module_name name, arch::Top& top, const WaveOptions& opt, double cycle_ns);
+  WaveProbe(sc_core::sc_module_name name, hw::System& sys, const WaveOptions& opt, double cycle_ns);
   // Closes the dump and writes the GTKWave save file beside it (groups per pipeline and
   // stage); returns the .gtkw path.
   std::string finish();
@@ -44,11 +46,11 @@ class WaveProbe : public sc_core::sc_module {
     int D, A0, B0;
     std::vector<int> c, a, b, sel;
   };
-  arch::Top& top_;
+  hw::System& sys_;
   uint64_t first_ = 0;
   std::unique_ptr<WaveWriter> w_;
-  int ag_cycle_, ag_slice_, ag_row_, ag_g_, comp_samples_;
-  std::vector<int> bank_index_, bank_data_, sample_, sample_en_, lane_;
+  int clk_, start_, done_, ag_cycle_, ag_slice_, ag_row_, ag_g_;
+  std::vector<int> bank_req_, bank_data_, smp_valid_, smp_s_, bp_we_, bp_addr_;
   std::vector<std::array<GroupHandles, 3>> groups_;
   std::vector<WaveGroup> gtkw_groups_;
   uint64_t cycle_ = 0;

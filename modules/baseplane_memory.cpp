@@ -1,0 +1,48 @@
+#include "modules/baseplane_memory.h"
+
+#include <algorithm>
+
+namespace ppconv::hw {
+
+BaseplaneMemory::BaseplaneMemory(sc_core::sc_module_name name, int ports, size_t words)
+    : sc_module(name), mem_(words) {
+  rreq_i.init(size_t(ports));
+  rdata_o.init(size_t(ports));
+  wreq_i.init(size_t(ports));
+  SC_HAS_PROCESS(BaseplaneMemory);
+  SC_METHOD(tick);
+  sensitive << clk_i.pos();
+  dont_initialize();
+}
+
+void BaseplaneMemory::clear(int w, int h) {
+  w_ = w;
+  h_ = h;
+  std::fill(mem_.begin(), mem_.begin() + std::min(mem_.size(), size_t(w) * size_t(h)), Accum{});
+}
+
+void BaseplaneMemory::tick() {
+  const size_t n = size_t(w_) * size_t(h_);
+  for (auto& p : wreq_i) {
+    const BaseWrite& w = p.read();
+    if (!w.we) continue;
+    if (w.addr >= n) {
+      SC_REPORT_ERROR("ppconv/baseplane_memory", "a write past the base plane");
+      continue;
+    }
+    mem_[w.addr] = w.data;
+    ++writes_;
+  }
+  for (size_t i = 0; i < rreq_i.size(); ++i) {
+    const uint32_t r = rreq_i[i].read();
+    Accum a;
+    if (r & kReqValid) {
+      const uint32_t addr = r & ~kReqValid;
+      if (addr < n) a = mem_[addr];
+      else SC_REPORT_ERROR("ppconv/baseplane_memory", "a read past the base plane");
+    }
+    rdata_o[i].write(a);
+  }
+}
+
+}  // namespace ppconv::hw
