@@ -25,7 +25,7 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
     table_weight_.push_back(w);
   }
   tap_l_.assign(size_t(M), 0);
-  tap_.assign(size_t(M), &own_d_);
+  tap_.assign(size_t(M), &own_tap_);
   path_.assign(size_t(M), TapPath::direct);
   step_ = step_fn(axis, M);
 }
@@ -55,7 +55,8 @@ bool ConvolutionGroup::start_frame() {
   if (axis_ == kK) period += f == FAULT_K_DELAY_LONG ? 1 : f == FAULT_K_DELAY_SHORT ? -1 : 0;
   for (auto& dl : pdelay_) ok &= dl.set_length(period);
   for (auto& e : P_) e = Element{};
-  own_d_ = chain0_ = last_pos_ = chain_in_prev_last_ = Element{};
+  own_d_ = chain0_ = Element{};
+  own_tap_ = last_pos_ = chain_in_prev_last_ = Tap{};
   return ok;
 }
 
@@ -72,18 +73,18 @@ inline void ConvolutionGroup::start_chain(const Element& own, Element* out) cons
   if constexpr (AX == kJ) {
     // the j-slot (and its slice) the shear block gave the own element's row; the chain's i-slot
     // comes from the tap in the slot's own slice, real row max(sj, 0): stage ts
-    c.k = int16_t(own.k + (own.jnext ? 1 : 0));
-    c.jnext = false;
-    c.ej = own.ej && own.live;
+    c.k = int16_t(own.k + (own.has(kJnext) ? 1 : 0));
+    c.set(kJnext, false);
+    c.set(kEj, own.has(kEj) && own.live());
     const int l = (own.sj > 0 ? own.sj : 0) - own.sj + params_.below;
     c.ts = uint8_t(d_ > 0 ? l : M_ - 1 - l);
   } else if constexpr (AX == kK) {
     // the k-slot: the chain started on slice kk serves slice kk + below
     const int sk = own.k + params_.below;
     c.k = int16_t(sk);
-    c.ek = own.live && sk >= 0 && sk < n_axis_;
+    c.set(kEk, own.live() && sk >= 0 && sk < n_axis_);
   } else {
-    c.ei = own.ei && own.live;
+    c.set(kEi, own.has(kEi) && own.live());
   }
 }
 
@@ -100,25 +101,26 @@ inline int64_t ConvolutionGroup::weight(const Element& c, int s) const {
 
 // The slot tags of the earlier groups: from the tap in the slot's own slice.
 template <int AX>
-static inline void take_tags(Element* c, const Element& t) {
+static inline void take_tags(Element* c, const Tap& t) {
   if constexpr (AX == kI) return;
   c->si = t.si;
   c->u = t.u;
-  c->ei = t.ei;
+  uint8_t from = kEi;
   if constexpr (AX == kK) {
     c->sj = t.sj;
     c->w = t.w;
-    c->ej = t.ej;
+    from |= kEj;
   }
+  c->flags = uint8_t((c->flags & ~from) | (t.flags & from));
 }
 
 template <int AX, int M>
-void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, Element* publish) {
+void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* publish) {
   const int tag_stage = params_.below;  // the k-group's: the centre tap (slice sk)
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
   last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
   chain_in_prev_last_ = chain_in[M - 1];
-  const Element* lat = chain_in - 1;  // L_s = lat[s]
+  const Tap* lat = chain_in - 1;      // L_s = lat[s]
   own_fold_.step(own, &own_d_);       // own(t - A): W0-D
   Element* P = P_.data();
   // Stages M-1 .. 1, in place: stage s takes stage s - 1's register of the last cycle through the
@@ -127,7 +129,7 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
     Element& c = P[s];
     pdelay_[size_t(s - 1)].step(P[s - 1], &c);
     TapPath path;
-    const Element& t = stages_[size_t(s)].tap(lat[s], c.m, &path);
+    const Tap& t = stages_[size_t(s)].tap(lat[s], c.m, &path);
     if (AX == kJ ? s == c.ts : AX == kK && s == tag_stage) take_tags<AX>(&c, t);
     c.v += weight<AX>(c, s) * t.v;
     tap_[size_t(s)] = &t;
@@ -139,7 +141,8 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
     start_chain<AX>(own_d_, &c);
     chain0_ = c;
     c.v = weight<AX>(c, 0) * own_d_.v;
-    tap_[0] = &own_d_;
+    own_tap_ = Tap(own_d_);
+    tap_[0] = &own_tap_;
     path_[0] = TapPath::direct;
   }
   // The last stage rounds the group's sum and fits it to the stage register (or the voxel range).
@@ -158,7 +161,7 @@ void ConvolutionGroup::step_axis(const Element& own, const Element* chain_in, El
     last.v = r;
   }
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.
-  publish[0] = own;
+  publish[0] = Tap(own);
   for (int s = 1; s < M; ++s) publish[s] = lat[s];
 }
 

@@ -36,22 +36,22 @@ class ConvolutionGroup {
   // publish[0 .. M-1] receives what this pipeline passes to its left neighbour for the next
   // cycle (own, L_1 .. L_{M-1}). Returns the group's output register. `own` must not be this
   // group's own register.
-  const Element& step(const Element& own, const Element* chain_in, Element* publish) {
+  const Element& step(const Element& own, const Tap* chain_in, Tap* publish) {
     (this->*step_)(own, chain_in, publish);
     return P_[P_.size() - 1];
   }
-  using StepFn = void (ConvolutionGroup::*)(const Element&, const Element*, Element*);
+  using StepFn = void (ConvolutionGroup::*)(const Element&, const Tap*, Tap*);
   template <int AX, int M>
-  void step_axis(const Element& own, const Element* chain_in, Element* publish);
+  void step_axis(const Element& own, const Tap* chain_in, Tap* publish);
 
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }           // W0-D
   const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (the last one rounded)
-  const Element& tap(int s) const { return *tap_[size_t(s)]; }   // the operand of stage s (W{s-1}-a,b)
+  const Tap& tap(int s) const { return *tap_[size_t(s)]; }       // the operand of stage s (W{s-1}-a,b)
   // The chain entering stage 0 this cycle (its resampling position: W0-A) and the sheared
   // position after the last stage (W{M-1}-b: the position chain runs one hop past the taps).
   const Element& chain0() const { return chain0_; }
-  const Element& last_position() const { return last_pos_; }
+  const Tap& last_position() const { return last_pos_; }
   TapPath tap_path(int s) const { return path_[size_t(s)]; }
   const Element& output() const { return P_[P_.size() - 1]; }
   const DelayLine& folding_delay() const { return own_fold_; }        // on the own element
@@ -88,9 +88,11 @@ class ConvolutionGroup {
   bool saturate_ = true, nearest_ = true, clamp_ = false;
   // this cycle's
   Element own_d_;                          // W0-D
-  std::vector<const Element*> tap_;        // the operands (valid until the next step)
+  Tap own_tap_;                            // W0-D as a tap (stage 0's operand)
+  std::vector<const Tap*> tap_;            // the operands (valid until the next step)
   std::vector<TapPath> path_;
-  Element chain0_, last_pos_, chain_in_prev_last_;
+  Element chain0_;
+  Tap last_pos_, chain_in_prev_last_;
 };
 
 }  // namespace ppconv::hw

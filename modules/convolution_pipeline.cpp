@@ -37,9 +37,8 @@ void ConvolutionPipeline::tick() {
   // The own voxel with its resampling position (the shear block) and sheared position.
   Element own;
   if (running_) {
-    shear_.element(&own);
-    if (own.valid) own.v = voxel_i.read();
-    if (!side_band_) own.set_side_band(SideBand{});
+    if (shear_.element(&own)) own.v = voxel_i.read();
+    if (!side_band_) own.id = -1;
   }
   groups_[kI]->step(own, in.group(kI), out.group(kI));
   lateral_o.write(out);

@@ -31,15 +31,15 @@ class ConvolutionStage {
     folded_ = f != 0;
     wrap_ = ext_i - s_;
     swap_ = swap;
-    for (auto& e : fold_) e = Element{};
-    for (auto& e : left_fold_) e = Element{};
+    for (auto& e : fold_) e = Tap{};
+    for (auto& e : left_fold_) e = Tap{};
     head_ = lhead_ = 0;
     return left_.set_length(left_length);
   }
   // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
   // whose own element has skew index m (the selector); `path` reports the choice. The reference
   // holds until the next clock.
-  const Element& tap(const Element& lateral, int m, TapPath* path) {
+  const Tap& tap(const Tap& lateral, int m, TapPath* path) {
     // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - ROW_CYCLES - x)
     head_ = head_ == 0 ? nfold_ - 1 : head_ - 1;
     fold_[head_] = lateral;
@@ -56,9 +56,9 @@ class ConvolutionStage {
     *path = folded_ ? TapPath::folded : TapPath::direct;
     return fold(int(x_));
   }
-  const DelayLine& left_folding_delay() const { return left_; }
+  const TapDelayLine& left_folding_delay() const { return left_; }
   // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
-  const Element& fold(int x) const {
+  const Tap& fold(int x) const {
     size_t at = head_ + size_t(x);
     if (at >= nfold_) at -= nfold_;
     return fold_[at];
@@ -71,9 +71,9 @@ class ConvolutionStage {
   size_t x_ = 0;         // A - f: the folding delays the aligned copy has passed
   bool folded_ = false;  // f > 0
   bool swap_ = false;
-  std::vector<Element> fold_;       // the folding delays, 1 cycle each (a ring from head_)
-  DelayLine left_;                  // the left-folding delay, ROW_CYCLES
-  std::vector<Element> left_fold_;  // after it, up to A - 1 folding delays (a ring from lhead_)
+  std::vector<Tap> fold_;           // the folding delays, 1 cycle each (a ring from head_)
+  TapDelayLine left_;               // the left-folding delay, ROW_CYCLES
+  std::vector<Tap> left_fold_;      // after it, up to A - 1 folding delays (a ring from lhead_)
   size_t nfold_, nleft_;            // their lengths
   size_t head_ = 0, lhead_ = 0;
 };

@@ -60,15 +60,22 @@ Core::Core(sc_core::sc_module_name name, const CoreParams& params, const CoreOpt
 }
 
 void Core::register_port() {
+  // Woken by the port (a write or a frame start announced): act at the next clock edge.
+  if (!clk_i.posedge()) {
+    next_trigger(clk_i.posedge_event());
+    return;
+  }
   if (!rst_ni.read()) return;
   if (frame_start_i.read() && !weights_.start_frame(params_.weight_table))
     SC_REPORT_ERROR("ppconv/core", "register WEIGHT_MODE asks for weights this core was not built with");
-  if (!reg_we_i.read()) return;
-  if (!regs_.write(reg_addr_i.read(), reg_wdata_i.read())) {
+  if (reg_we_i.read() && !regs_.write(reg_addr_i.read(), reg_wdata_i.read())) {
     ++bad_writes_;
     SC_REPORT_ERROR("ppconv/core", ("register write to an address outside the map: " +
                                     std::to_string(reg_addr_i.read())).c_str());
   }
+  // Idle: sleep until the host raises a strobe (the register file does nothing in between).
+  if (!reg_we_i.read() && !frame_start_i.read())
+    next_trigger(reg_we_i.value_changed_event() | frame_start_i.value_changed_event());
 }
 
 }  // namespace ppconv::hw

@@ -54,9 +54,9 @@ class Core : public sc_core::sc_module {
   Deskew deskew;
   RenderingPipelines rendering;
   // inside: the ring, the pipelines' samples, the deskew's frame end
-  sc_core::sc_vector<sc_core::sc_signal<Lateral>> lateral{"lateral_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Element>> sample{"sample_s"};
-  sc_core::sc_signal<bool> last{"last_s"};
+  sc_core::sc_vector<Signal<Lateral>> lateral{"lateral_s"};
+  sc_core::sc_vector<Signal<Element>> sample{"sample_s"};
+  Signal<bool> last{"last_s"};
   // (pipeline n's lateral inputs are bound to lateral[n + 1] and lateral[n - 1]: the ring)
 
  private:

@@ -11,10 +11,11 @@
 
 namespace ppconv::hw {
 
-class DelayLine {
+template <class T>
+class DelayLineT {
  public:
-  DelayLine() = default;
-  DelayLine(std::string name, long capacity) : name_(std::move(name)), cap_(capacity), buf_(size_t(capacity) + 1) {}
+  DelayLineT() = default;
+  DelayLineT(std::string name, long capacity) : name_(std::move(name)), cap_(capacity), buf_(size_t(capacity) + 1) {}
   const std::string& name() const { return name_; }
   long capacity() const { return cap_; }
   long length() const { return long(n_); }
@@ -23,16 +24,16 @@ class DelayLine {
     if (n < 0 || n > cap_ + 1) return false;
     n_ = size_t(n);
     pos_ = 0;
-    for (size_t i = 0; i < n_; ++i) buf_[i] = Element{};
+    for (size_t i = 0; i < n_; ++i) buf_[i] = T{};
     return true;
   }
   // One clock: *out = the element that entered length() cycles ago; the line takes `in`
   // (in and out are distinct registers).
-  void step(const Element& in, Element* out) {
+  void step(const T& in, T* out) {
     if (n_ == 0) {
       *out = in;
     } else {
-      Element& cell = buf_[pos_];
+      T& cell = buf_[pos_];
       *out = cell;
       cell = in;
       if (++pos_ == n_) pos_ = 0;
@@ -42,8 +43,13 @@ class DelayLine {
  private:
   std::string name_;
   long cap_ = 0;
-  std::vector<Element> buf_;
+  std::vector<T> buf_;
   size_t n_ = 0, pos_ = 0;
 };
+
+// The stage delays (j-, k-delay) and the folding delay on the own element carry chains; the
+// left-folding delay carries taps.
+using DelayLine = DelayLineT<Element>;
+using TapDelayLine = DelayLineT<Tap>;
 
 }  // namespace ppconv::hw

@@ -24,8 +24,9 @@ void Deskew::tick() {
   bool last = false;
   for (int n = 0; n < Np; ++n) {
     const Element& e = sample_i[size_t(n)].read();
-    if (e.last && e.live && !seen_last_) last = true;
-    if (!(e.live && e.ei && e.ej && e.ek)) continue;
+    if (e.has(kLast) && e.live() && !seen_last_) last = true;
+    constexpr uint8_t enabled = kLive | kEi | kEj | kEk;
+    if ((e.flags & enabled) != enabled) continue;
     // distinct slots of one row: distinct lanes
     lanes_[size_t((e.si + shift_) & (Np - 1))] = &e;
   }

@@ -16,6 +16,11 @@
 
 namespace ppconv::hw {
 
+// The model's signals. Each has exactly one writer by construction (one output port bound to
+// it), so the kernel's one-writer check, a dynamic_cast at every write, is not paid.
+template <class T>
+using Signal = sc_core::sc_signal<T, sc_core::SC_UNCHECKED_WRITERS>;
+
 // A bank request: bit 31 valid, bits 30..0 the word address (equation 11).
 constexpr uint32_t kReqValid = 0x80000000u;
 inline uint32_t bank_req(bool valid, uint32_t addr) { return valid ? (kReqValid | addr) : 0u; }
@@ -46,24 +51,24 @@ struct SampleTrace {
   }
 };
 
-// The lateral link of one pipeline: the chain elements it passes to its left neighbour, per group.
+// The lateral link of one pipeline: the taps it passes to its left neighbour, per group.
 struct Lateral {
   // group a's M entries at e[a M .. a M + M - 1]: one block, copied and compared at once
-  std::array<Element, 3 * kMaxTaps> e{};
+  std::array<Tap, 3 * kMaxTaps> e{};
   int n = 0;  // entries used per group (M)
   Lateral() = default;
   Lateral(const Lateral& o) { *this = o; }
-  Element* group(int a) { return e.data() + size_t(a) * size_t(n); }
-  const Element* group(int a) const { return e.data() + size_t(a) * size_t(n); }
+  Tap* group(int a) { return e.data() + size_t(a) * size_t(n); }
+  const Tap* group(int a) const { return e.data() + size_t(a) * size_t(n); }
   // sc_signal copies and compares its value at every write and update: only the entries in use
   Lateral& operator=(const Lateral& o) {
     if (this == &o) return *this;
     n = o.n;
-    std::memcpy(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element));
+    std::memcpy(e.data(), o.e.data(), size_t(3 * n) * sizeof(Tap));
     return *this;
   }
   bool operator==(const Lateral& o) const {
-    return n == o.n && std::memcmp(e.data(), o.e.data(), size_t(3 * n) * sizeof(Element)) == 0;
+    return n == o.n && std::memcmp(e.data(), o.e.data(), size_t(3 * n) * sizeof(Tap)) == 0;
   }
 };
 

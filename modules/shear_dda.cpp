@@ -103,36 +103,28 @@ void ShearDda::load_j(bool reload) {
   j_ = resolve_slot(Tj_, Dj_, Aj_, F_, Pb_, round_phase_);
 }
 
-void ShearDda::element(Element* e) {
-  e->live = true;
-  e->k = int16_t(k_);
+bool ShearDda::element(Element* e) {
   const SlotState i = resolve_slot(Ti_, Di_, Ai_, F_, Pb_, round_phase_);
+  e->k = int16_t(k_);
   e->si = int16_t(si_);
   e->u = int16_t(i.ray);
   e->pi = uint16_t(i.phase);
-  e->ei = (i.enabled != invert_ei_) && si_ >= slot_lo_ && si_ <= hi_i_ && i.ray >= 0 && i.ray < base_w_;
   e->sj = int16_t(sj_);
   e->w = int16_t(j_.ray);
   e->pj = uint16_t(j_.phase);
-  e->ej = j_.enabled && sj_ >= slot_lo_ && sj_ <= hi_j_ && j_.ray >= 0 && j_.ray < base_h_;
-  e->jnext = jnext_;
-  const int m = g_ * P_.Np + p_;
-  e->m = int16_t(m);
-  int vi = m - rot_;
-  if (vi < 0) vi += ext_i_;
-  e->vi = int16_t(vi);
-  e->vr = int16_t(r_);
-  e->vk = int16_t(k_);
-  e->valid = t_ >= 0 && t_ < reads_;
-  e->id = e->valid ? int32_t(t_ * P_.Np + p_) : -1;
-  e->last = t_ + 1 == reads_;
+  const bool ei = (i.enabled != invert_ei_) && si_ >= slot_lo_ && si_ <= hi_i_ && i.ray >= 0 && i.ray < base_w_;
+  const bool ej = j_.enabled && sj_ >= slot_lo_ && sj_ <= hi_j_ && j_.ray >= 0 && j_.ray < base_h_;
+  const bool read = t_ >= 0 && t_ < reads_;
+  e->flags = uint8_t(kLive | (ei ? kEi : 0) | (ej ? kEj : 0) | (jnext_ ? kJnext : 0) | (t_ + 1 == reads_ ? kLast : 0));
+  e->m = int16_t(g_ * P_.Np + p_);
+  e->id = read ? int32_t(t_ * P_.Np + p_) : -1;
   // one step of the stream
   ++t_;
   if (++g_ < row_cycles_) {
     si_ += int64_t(d_) * P_.Np;
     Ti_ += step_;
     si_ = norm_i(si_, &Ti_);
-    return;
+    return read;
   }
   g_ = 0;
   if (++r_ == ext_j_) {
@@ -142,7 +134,7 @@ void ShearDda::element(Element* e) {
     if (rot_ >= ext_i_) rot_ -= ext_i_;
     load_slice();
     load_j(true);
-    return;
+    return read;
   }
   if (++rot_ == ext_i_) rot_ = 0;
   // the row's first cycle reads virtual i one lower: the chain's slot moves by -d
@@ -152,6 +144,7 @@ void ShearDda::element(Element* e) {
   si_ = si0_;
   Ti_ = Ti0_;
   load_j(false);
+  return read;
 }
 
 }  // namespace ppconv::hw

@@ -42,9 +42,10 @@ class ShearDda {
   // At frame start: the stream's first position (START_K, START_ROW, START_ROT) and the frame's
   // registers. The first call to element() gives stream cycle -PREAMBLE.
   void start_frame();
-  // The resampling fields of this cycle's voxel (si, u, pi, ei, sj, w, pj, ej, jnext, k), the
-  // stream's position (side band), then one step.
-  void element(Element* e);
+  // The resampling fields of this cycle's voxel (si, u, pi, ei, sj, w, pj, ej, jnext, k), its
+  // skew index and tag, then one step; true when the voxel comes from a read (not the preamble or
+  // the drain).
+  bool element(Element* e);
   long cycle() const { return t_; }
   int slice() const { return k_; }
   int row() const { return r_; }

@@ -28,15 +28,15 @@ class System : public sc_core::sc_module {
   BaseplaneMemory baseplane;
 
   // what the testbench drives and watches
-  sc_core::sc_signal<bool> rst_n{"rst_n_s"}, reg_we{"reg_we_s"}, frame_start{"frame_start_s"}, frame_done{"frame_done_s"};
-  sc_core::sc_signal<uint32_t> reg_addr{"reg_addr_s"};
-  sc_core::sc_signal<uint64_t> reg_wdata{"reg_wdata_s"};
-  sc_core::sc_vector<sc_core::sc_signal<SampleTrace>> smp{"smp_s"};
+  Signal<bool> rst_n{"rst_n_s"}, reg_we{"reg_we_s"}, frame_start{"frame_start_s"}, frame_done{"frame_done_s"};
+  Signal<uint32_t> reg_addr{"reg_addr_s"};
+  Signal<uint64_t> reg_wdata{"reg_wdata_s"};
+  sc_core::sc_vector<Signal<SampleTrace>> smp{"smp_s"};
   // between the core and the memories
-  sc_core::sc_vector<sc_core::sc_signal<uint32_t>> bank_req{"bank_req_s"}, bank_rdata{"bank_rdata_s"},
+  sc_core::sc_vector<Signal<uint32_t>> bank_req{"bank_req_s"}, bank_rdata{"bank_rdata_s"},
       bp_rreq{"bp_rreq_s"};
-  sc_core::sc_vector<sc_core::sc_signal<Accum>> bp_rdata{"bp_rdata_s"};
-  sc_core::sc_vector<sc_core::sc_signal<BaseWrite>> bp_wreq{"bp_wreq_s"};
+  sc_core::sc_vector<Signal<Accum>> bp_rdata{"bp_rdata_s"};
+  sc_core::sc_vector<Signal<BaseWrite>> bp_wreq{"bp_wreq_s"};
 };
 
 }  // namespace ppconv::hw

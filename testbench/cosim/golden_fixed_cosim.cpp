@@ -1,4 +1,4 @@
-#include <deque>
+#include <array>
 #include <sstream>
 
 #include "cosim/cosim.h"
@@ -51,26 +51,27 @@ class GoldenFixedCosim : public Cosim {
       return fail(os.str());
     }
     s_[at] = kSeen;
-    lanes_.at(size_t(s.lane)).push_back(s);
+    if (!lanes_.at(size_t(s.lane)).push(s)) return fail("rendering pipeline " + std::to_string(s.lane) +
+                                                        ": more samples in flight than its pipeline holds");
     return true;
   }
 
   bool step_write(const ObservedWrite& w, long cycle) override {
     ++checked_writes_;
     auto& q = lanes_.at(size_t(w.lane));
-    std::ostringstream os;
     if (q.empty()) {
+      std::ostringstream os;
       os << "rendering pipeline " << w.lane << " cycle " << cycle << ": a base-plane write at " << w.addr
          << " with no sample before it";
       return fail(os.str());
     }
-    const ObservedSample s = q.front();
-    q.pop_front();
+    const ObservedSample s = q.pop();
     const uint32_t addr = uint32_t(s.w) * uint32_t(fz_.base_w) + uint32_t(s.u);
     ref_.composite(s.u, s.w, int(s.s));  // golden's compositing of the sample just checked
     const int64_t a = ref_.alpha_acc(s.u, s.w);
     const auto& c = ref_.color_acc(s.u, s.w);
     if (w.addr != addr || w.a != a || w.r != c[0] || w.g != c[1] || w.b != c[2]) {
+      std::ostringstream os;
       os << "rendering pipeline " << w.lane << " base-plane write for the sample (i,j,k)=(" << s.i << "," << s.j << ","
          << s.k << ") cycle " << cycle << ": expected pixel " << addr << " = (a " << a << ", r " << c[0] << ", g " << c[1]
          << ", b " << c[2] << "), got pixel " << w.addr << " = (a " << w.a << ", r " << w.r << ", g " << w.g << ", b "
@@ -118,7 +119,24 @@ class GoldenFixedCosim : public Cosim {
   int lo_ = 0, ni_ = 0, nj_ = 0;
   std::vector<int32_t> s_;    // by slot: golden-fixed's sample, kNone, or kSeen once the core sent it
   std::vector<uint32_t> uw_;  // its ray, w << 16 | u
-  std::vector<std::deque<ObservedSample>> lanes_;
+  // The samples a rendering pipeline has taken and not yet written back, in order (a few cycles).
+  struct Fifo {
+    std::array<ObservedSample, 16> q;
+    size_t head = 0, n = 0;
+    bool empty() const { return n == 0; }
+    bool push(const ObservedSample& s) {
+      if (n == q.size()) return false;
+      q[(head + n++) % q.size()] = s;
+      return true;
+    }
+    ObservedSample pop() {
+      const ObservedSample s = q[head];
+      head = (head + 1) % q.size();
+      --n;
+      return s;
+    }
+  };
+  std::vector<Fifo> lanes_;
   Image golden_;
   uint64_t golden_samples_ = 0, checked_samples_ = 0, checked_writes_ = 0;
   std::vector<std::string> errors_;

@@ -149,25 +149,32 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     for (auto& b : sys.bank) banks.push_back(&b.word(0));
     load_banks(p0.volume, p0.cfg.layout, banks);
   }
-  Host host("host", sys, std::move(progs), bound);
+  Host host("host", sys, std::move(progs), bound, sc_core::sc_time(p0.cfg.memory_cycle_ns, sc_core::SC_NS));
   host.clk(clk);
   Monitor mon("checker", sys);
   mon.clk(clk);
-  std::unique_ptr<Cosim> cosim;
+  // golden-fixed renders each frame before the simulation starts (not part of the simulated time)
+  std::vector<std::unique_ptr<Cosim>> cosims(frames.size());
+  if (opt.cross_check)
+    for (size_t f = 0; f < frames.size(); ++f) {
+      const Prepared& p = *frames[f];
+      CosimFrame cf;
+      cf.volume = &p.volume;
+      cf.fz = &p.fz;
+      cf.kernel = p.cfg.kernel;
+      cf.fmt = p.cfg.fmt;
+      cf.transfer = &p.transfer;
+      cf.border = p.cfg.border;
+      cosims[f] = make_golden_fixed_cosim(cf);
+    }
+  Cosim* cosim = nullptr;
   std::vector<CycleFrame> out(frames.size());
+  std::unique_ptr<WaveProbe> probe;
   host.on_start = [&](int f) {
     mon.frame_start_edge = host.edge();
-    if (!opt.cross_check) return;
-    CosimFrame cf;
-    const Prepared& p = *frames[size_t(f)];
-    cf.volume = &p.volume;
-    cf.fz = &p.fz;
-    cf.kernel = p.cfg.kernel;
-    cf.fmt = p.cfg.fmt;
-    cf.transfer = &p.transfer;
-    cf.border = p.cfg.border;
-    cosim = make_golden_fixed_cosim(cf);
-    mon.cosim = cosim.get();
+    if (probe) probe->sideband = SideBandDecoder(host.frames()[size_t(f)].program, params.Np);
+    cosim = cosims[size_t(f)].get();
+    mon.cosim = cosim;
   };
   host.on_end = [&](int f) {
     CycleFrame& o = out[size_t(f)];
@@ -180,7 +187,6 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     }
     mon.cosim = nullptr;
   };
-  std::unique_ptr<WaveProbe> probe;
   if (!opt.waves.path.empty()) {
     probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
     probe->clk(clk);

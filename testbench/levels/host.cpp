@@ -4,8 +4,9 @@
 
 namespace ppconv {
 
-Host::Host(sc_core::sc_module_name name, hw::System& sys, std::vector<Frame> frames, long bound)
-    : sc_module(name), sys_(sys), frames_(std::move(frames)), bound_(bound) {
+Host::Host(sc_core::sc_module_name name, hw::System& sys, std::vector<Frame> frames, long bound,
+           const sc_core::sc_time& period)
+    : sc_module(name), sys_(sys), frames_(std::move(frames)), bound_(bound), period_(period) {
   SC_HAS_PROCESS(Host);
   SC_METHOD(tick);
   sensitive << clk.pos();
@@ -28,7 +29,15 @@ Image Host::read_baseplane(int w, int h) const {
 }
 
 void Host::tick() {
-  const long e = edge_++;
+  const long e = long(std::llround(sc_core::sc_time_stamp() / period_));  // this edge
+  edge_ = e + 1;
+  if (state_ == kRun && !clk.posedge()) {
+    // frame_done rose at edge e: the memory takes the last write at e + 1; read it out at e + 2
+    frames_[size_t(f_)].done = e;
+    state_ = kReadout;
+    next_trigger(2 * period_);
+    return;
+  }
   if (e > bound_ && state_ != kIdle) {
     timed_out_ = true;
     state_ = kIdle;
@@ -64,15 +73,10 @@ void Host::tick() {
       }
       break;
     }
-    case kRun: {
+    case kRun:  // sleep until frame_done (nothing to do in between)
       sys_.frame_start.write(false);
-      if (sys_.frame_done.read()) {
-        Frame& fr = frames_[size_t(f_)];
-        fr.done = e - 1;  // raised at the edge before
-        state_ = kReadout;
-      }
+      next_trigger(sys_.frame_done.posedge_event());
       break;
-    }
     case kReadout: {  // the memory took the last write at the edge before
       Frame& fr = frames_[size_t(f_)];
       fr.reads_after = reads;

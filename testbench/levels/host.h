@@ -34,11 +34,12 @@ class Host : public sc_core::sc_module {
   };
 
   // `bound`: the edges after which an unfinished run is stopped.
-  Host(sc_core::sc_module_name name, hw::System& sys, std::vector<Frame> frames, long bound);
+  Host(sc_core::sc_module_name name, hw::System& sys, std::vector<Frame> frames, long bound,
+       const sc_core::sc_time& period);
   std::vector<Frame>& frames() { return frames_; }
   bool finished() const { return finished_; }
   bool timed_out() const { return timed_out_; }
-  long edge() const { return edge_; }
+  long edge() const { return edge_; }  // the next edge's number
   int frame_index() const { return f_; }
   // Called at every frame start (the core starts at the next edge) and end.
   std::function<void(int frame)> on_start, on_end;
@@ -49,6 +50,7 @@ class Host : public sc_core::sc_module {
   hw::System& sys_;
   std::vector<Frame> frames_;
   long bound_, edge_ = 0;
+  sc_core::sc_time period_;
   int f_ = 0;
   size_t w_ = 0;
   enum State { kReset, kWrite, kRun, kReadout, kIdle } state_ = kReset;

@@ -97,14 +97,17 @@ void WaveProbe::tick() {
       const ConvolutionGroup& grp = core.pipe[i].group(Axis(a));
       const GroupHandles& h = groups_[i][size_t(a)];
       auto slot = [&](const Element& e) { return a == kI ? e.si : a == kJ ? e.sj : e.k; };
-      auto where = [&](const Element& e) { return a == kI ? e.vi : a == kJ ? e.vr : e.vk; };
+      auto where = [&](int32_t id) {
+        const ShearedPosition q = sideband.at(id);
+        return q.valid ? (a == kI ? q.i : a == kJ ? q.j : q.k) : -1;
+      };
       w_->set(h.D, grp.own_delayed().v);
       w_->set(h.A0, slot(grp.chain0()));
-      w_->set(h.B0, where(grp.own_delayed()));
+      w_->set(h.B0, where(grp.own_delayed().id));
       for (int st = 0; st < P.M; ++st) w_->set(h.c[size_t(st)], grp.partial(st).v);
       for (int st = 0; st + 1 < P.M; ++st) {
         w_->set(h.a[size_t(st)], slot(grp.partial(st)));
-        w_->set(h.b[size_t(st)], where(grp.tap(st + 1)));
+        w_->set(h.b[size_t(st)], where(grp.tap(st + 1).id));
         w_->set(h.sel[size_t(st)], int(grp.tap_path(st + 1)));
       }
     }

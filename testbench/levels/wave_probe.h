@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "levels/sideband.h"
 #include "modules/system.h"
 #include "support/wave_writer.h"
 
@@ -39,6 +40,7 @@ class WaveProbe : public sc_core::sc_module {
   // stage); returns the .gtkw path.
   std::string finish();
   uint64_t signals() const { return w_->signals(); }
+  SideBandDecoder sideband;  // the running frame's (set by the runner at frame start)
 
  private:
   void tick();
