@@ -17,6 +17,7 @@
 
 #include <vector>
 
+#include "modules/address_unit.h"
 #include "modules/core_params.h"
 #include "modules/register_file.h"
 
@@ -40,18 +41,14 @@ class AddressGenerator : public sc_core::sc_module {
  private:
   void tick();
   void start_frame();
-  void next_row(bool new_slice);
   const CoreParams& P_;
   const RegisterFile& regs_;
+  AddressUnit unit_;
   bool running_ = false;
   long t_ = 0, reads_ = 0;
   uint64_t reads_done_ = 0;
-  int d_ = 1, ext_i_ = 1, ext_j_ = 1, row_cycles_ = 1, xp_ = 1;
+  int ext_j_ = 1, row_cycles_ = 1;
   int k_ = 0, r_ = 0, g_ = 0;
-  // pipeline 0's row-start terms, and each pipeline's running ones (virtual order)
-  int64_t vi0_ = 0, ci0_ = 0, ms0_ = 0, base_ = 0;
-  std::vector<int64_t> vi_, ci_, ms_;
-  int64_t ci_step_ = 0, ci_wrap_ = 0, ms_step_ = 0, ms_wrap_ = 0;
   std::vector<int> bank_of_pipe_;
 };
 

@@ -32,17 +32,11 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
 
 bool ConvolutionGroup::start_frame() {
   const Fault f = regs_.fault();
-  const int W = params_.fmt.weight_frac_bits, G = params_.fmt.guard_bits;
   d_ = regs_.d();
   for (int s = 0; s < M_; ++s) tap_l_[size_t(s)] = d_ > 0 || axis_ == kK ? s : M_ - 1 - s;
   n_axis_ = int(regs_.get(axis_ == kI ? N_I : axis_ == kJ ? N_J : N_K));
   k_phase_ = int(regs_.get(K_PHASE));
-  shift_ = axis_ == kI ? W - G : axis_ == kJ ? W : W + G;
-  bits_ = params_.stage_bits;
-  vmax_ = (1 << params_.voxel_bits) - 1;
-  clamp_ = axis_ == kK;
-  saturate_ = params_.fmt.saturate && f != FAULT_SATURATION_OFF;
-  nearest_ = params_.fmt.rounding == Rounding::nearest;
+  out_ = stage_format(axis_, params_, f);
   // the folding delay: A registers of 1 cycle (2 or 0 with the folding faults)
   const long per = f == FAULT_FOLDING_LONG ? 2 : f == FAULT_FOLDING_SHORT ? 0 : 1;
   bool ok = own_fold_.set_length(per * params_.folds);
@@ -147,19 +141,7 @@ void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* p
   }
   // The last stage rounds the group's sum and fits it to the stage register (or the voxel range).
   Element& last = P[M - 1];
-  if (!table_.on) {
-    int64_t r = last.v;
-    if (shift_ > 0) r = (r + (nearest_ ? int64_t(1) << (shift_ - 1) : 0)) >> shift_;
-    if (clamp_) {
-      r = r < 0 ? 0 : r > vmax_ ? vmax_ : r;
-    } else if (saturate_) {
-      const int64_t hi = (int64_t(1) << (bits_ - 1)) - 1;
-      r = r > hi ? hi : r < -hi - 1 ? -hi - 1 : r;
-    } else {
-      r = int64_t(uint64_t(r) << (64 - bits_)) >> (64 - bits_);  // two's complement wrap
-    }
-    last.v = r;
-  }
+  if (!table_.on) last.v = out_.out(last.v);
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.
   publish[0] = Tap(own);
   for (int s = 1; s < M; ++s) publish[s] = lat[s];

@@ -12,11 +12,10 @@
 #include "modules/delay_line.h"
 #include "modules/element.h"
 #include "modules/register_file.h"
+#include "modules/stage_arith.h"
 #include "modules/weight_generator.h"
 
 namespace ppconv::hw {
-
-enum Axis { kI = 0, kJ = 1, kK = 2 };
 
 // Table mode (Tables 1 and 2): stage s weighs its tap by base^s, no masks, no rounding, so that a
 // register's value decodes to the voxels it holds.
@@ -84,8 +83,8 @@ class ConvolutionGroup {
   StepFn step_ = nullptr;
   // the frame's
   std::vector<int> tap_l_;                 // real tap index of stage s
-  int n_axis_ = 0, k_phase_ = 0, shift_ = 0, bits_ = 32, vmax_ = 255, d_ = 1;
-  bool saturate_ = true, nearest_ = true, clamp_ = false;
+  int n_axis_ = 0, k_phase_ = 0, d_ = 1;
+  StageFormat out_;
   // this cycle's
   Element own_d_;                          // W0-D
   Tap own_tap_;                            // W0-D as a tap (stage 0's operand)

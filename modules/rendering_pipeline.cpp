@@ -18,22 +18,6 @@ RenderingPipelines::RenderingPipelines(sc_core::sc_module_name name, const CoreP
   dont_initialize();
 }
 
-Accum RenderingPipelines::Arith::composite(const Accum& acc, const LutEntry& e) const {
-  auto R = [&](int64_t x, int n) { return (x + (nearest && n > 0 ? int64_t(1) << (n - 1) : 0)) >> n; };
-  const int64_t oneA = int64_t(1) << A, oneC = int64_t(1) << C;
-  const int64_t t = R((oneA - int64_t(acc.a)) * int64_t(e.a), L);
-  Accum o;
-  const int64_t a = int64_t(acc.a) + t;
-  o.a = uint32_t(a > oneA ? oneA : a);
-  const int n = A + L - C;
-  const int64_t r = int64_t(acc.r) + R(t * int64_t(e.r), n), g = int64_t(acc.g) + R(t * int64_t(e.g), n),
-                b = int64_t(acc.b) + R(t * int64_t(e.b), n);
-  o.r = uint32_t(r > oneC ? oneC : r);
-  o.g = uint32_t(g > oneC ? oneC : g);
-  o.b = uint32_t(b > oneC ? oneC : b);
-  return o;
-}
-
 void RenderingPipelines::tick() {
   const int Np = P_.Np;
   if (!rst_ni.read()) {

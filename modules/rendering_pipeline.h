@@ -3,14 +3,13 @@
 // lut_index bits) and composites it front to back into its ray's base-plane pixel, a
 // read-modify-write of the external base-plane memory: the read request in the cycle the sample
 // arrives, the data two edges later, the write in that cycle.
-//
-// Compositing (Q1.A opacity, Q1.C colour, entries Q1.L): t = R((2^A - acc_a) alpha, L),
-// acc_a += t, acc_c += R(t c, A + L - C), each saturating at 1.0; R rounds half up or truncates.
+// The compositing arithmetic is compositing.h's.
 #pragma once
 #include <systemc>
 
 #include <vector>
 
+#include "modules/compositing.h"
 #include "modules/core_params.h"
 #include "modules/register_file.h"
 #include "modules/sc_types.h"
@@ -33,12 +32,7 @@ class RenderingPipelines : public sc_core::sc_module {
   uint64_t samples() const { return samples_; }  // composited this frame
   uint64_t range_errors() const { return range_errors_; }
 
-  // The compositing of one sample into an accumulator (the arithmetic above).
-  struct Arith {
-    int L = 12, A = 16, C = 16;
-    bool nearest = true;
-    Accum composite(const Accum& acc, const LutEntry& e) const;
-  };
+  using Arith = Compositing;
 
  private:
   void tick();

@@ -8,7 +8,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 HostBytes::HostBytes(size_t bytes) : n_(bytes) {
   if (bytes == 0) return;
@@ -58,16 +58,16 @@ unsigned char* HostArena::take(size_t bytes) {
   return p;
 }
 
-TlmBank::TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
-                 int word_bytes, unsigned char* words)
+TlmBank::TlmBank(sc_core::sc_module_name name, int bank, size_t words, const sc_core::sc_time& memory_cycle,
+                 int word_bytes, unsigned char* mem)
     : sc_module(name),
       socket("socket"),
       n_(bank),
       tm_(memory_cycle),
       wb_(word_bytes == 1 ? 1 : 2),
-      words_(size_t(g.read_cycles())),
-      own_(words ? 0 : words_ * size_t(wb_)),
-      mem_(words ? words : own_.data()) {
+      words_(words),
+      own_(mem ? 0 : words_ * size_t(wb_)),
+      mem_(mem ? mem : own_.data()) {
   socket.register_b_transport(this, &TlmBank::b_transport);
   socket.register_transport_dbg(this, &TlmBank::transport_dbg);
 }
@@ -155,4 +155,4 @@ unsigned int TlmBank::transport_dbg(tlm::tlm_generic_payload& t) {
   return len;
 }
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

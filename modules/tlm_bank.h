@@ -1,13 +1,12 @@
 // ppconv — one bank of the skewed voxel memory (section 5.1, equations 10-12) as a loosely-timed
-// TLM-2.0 target (the tlm level, SPEC section 4). The bank holds V^3/N_p words laid out exactly
-// as the cycle level's MemoryBank (Geometry::bank_of / index_of of the voxel's storage
-// coordinates). A word is as wide as a voxel: 1 byte for 8-bit volumes, 2 (host byte order) for
-// 16-bit ones; the byte address space is word index * word_bytes().
+// TLM-2.0 target (the tlm level). The bank holds the words the host loads, laid out as the cycle
+// level's MemoryBank (the driver's layout). A word is as wide as a voxel: 1 byte for 8-bit
+// volumes, 2 (host byte order) for 16-bit ones; the byte address space is word index * word_bytes().
 //
 // b_transport serves READ and WRITE bursts of data_length / word_bytes() words, one per T_m, and
 // annotates that occupancy on the delay. A burst is contiguous (generic-payload semantics) unless
-// it carries a GatherExtension: then beat b reads word index[b] (the address generator's row of
-// equation 11 is contiguous in the bank only when the sheared i axis is storage x). The bank is
+// it carries a GatherExtension: then beat b reads word index[b] (the address generator's row is
+// contiguous in the bank only when the sheared i axis is storage x). The bank is
 // pipelined: a word leaves kAccessLatency cycles after its request, which the annotation of the
 // burst does not include (the next burst is requested while the last word is on its way; the
 // latency is counted once, in the frame's drain). transport_dbg is the host's backdoor (load,
@@ -21,10 +20,8 @@
 #include <utility>
 #include <vector>
 
-#include "golden/volume.h"
-#include "modules/arch.h"
 
-namespace ppconv::arch {
+namespace ppconv::hw {
 
 // Zero-initialised host memory for the tlm level's large arrays (a bank's words, the convolution
 // block's ring of slices): taken from the OS directly and, from 256 KB on Linux, 2 MB aligned and
@@ -88,14 +85,12 @@ class TlmBank : public sc_core::sc_module {
 
   tlm_utils::simple_target_socket<TlmBank> socket;
 
-  // word_bytes: 1 (voxels of up to 8 bits) or 2. words: where the bank keeps its words, zeroed
-  // memory of size_bytes(g, word_bytes) its owner keeps (the top holds every bank's in one
-  // block); null: the bank allocates its own.
-  TlmBank(sc_core::sc_module_name name, int bank, const Geometry& g, const sc_core::sc_time& memory_cycle,
-          int word_bytes = 2, unsigned char* words = nullptr);
-  static size_t size_bytes(const Geometry& g, int word_bytes) {
-    return size_t(g.read_cycles()) * (word_bytes == 1 ? 1 : 2);
-  }
+  // `words` words of word_bytes: 1 (voxels of up to 8 bits) or 2. mem: where the bank keeps them,
+  // zeroed memory of size_bytes() its owner keeps (the top holds every bank's in one block); null:
+  // the bank allocates its own.
+  TlmBank(sc_core::sc_module_name name, int bank, size_t words, const sc_core::sc_time& memory_cycle,
+          int word_bytes = 2, unsigned char* mem = nullptr);
+  static size_t size_bytes(size_t words, int word_bytes) { return words * (word_bytes == 1 ? 1 : 2); }
   static int word_bytes_for(int voxel_bits) { return voxel_bits <= 8 ? 1 : 2; }
 
   int bank() const { return n_; }
@@ -120,4 +115,4 @@ class TlmBank : public sc_core::sc_module {
   uint64_t words_read_ = 0, transactions_ = 0, gathers_ = 0;
 };
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

@@ -5,61 +5,16 @@
 #include <cstring>
 #include <sstream>
 
-namespace ppconv::arch {
+#include "modules/core_timing.h"
 
-RowAddress::RowAddress(const Geometry& g) : g_(g), row_(g), pipe_of_(size_t(g.Np)) {
-  for (int n = 0; n < g.Np; ++n) pipe_of_[size_t(n)] = g.bank_of_pipe(n);  // the mapping is its own inverse
-  for (int b = 0; b < 31; ++b)
-    if (g.Np == 1 << b) np_shift_ = b;
-}
+namespace ppconv::hw {
 
-void RowAddress::row(int r, int k) { row_.start(r, k); }
-
-bool RowAddress::indices(int n, int64_t* index) const {
-  const int V = g_.V, Np = g_.Np, Q = g_.cycles_per_row, d = g_.d;
-  // Beat b: virtual vi = (b N_p + p - rot) mod V, real ri (= vi, or V - 1 - vi), skew index
-  // s = (ri + rj + zk) mod V of bank n, word q = s / N_p. Along the row ri steps by d N_p and q
-  // by d, both modulo the row (N_p divides V), so the index q + base + ci ri is linear in b with
-  // step d (1 + ci N_p) but for two wraps: q's (by -d Q) and ri's (by -d ci V).
-  const int vi = row_.vi(pipe_of_[size_t(n)]);
-  const int ri = d > 0 ? vi : V - 1 - vi;
-  int s = ri + row_.c();  // < 2V
-  if (s >= V) s -= V;
-  const int q = div_np(s);
-  const long ci = row_.ci();
-  int64_t v = q + row_.base() + ci * ri;
-  index[0] = v;
-  // consecutive words: step 1 (d > 0, ci = 0: i is storage x, whose index has no ri term) and
-  // no wrap of q inside the row (q starts at 0)
-  if (Q == 1 || (d > 0 && ci == 0 && q == 0)) return true;
-  const int64_t step = d * (1 + ci * Np);
-  // first beats past each wrap
-  const int bq = d > 0 ? Q - q : q + 1;
-  const int br = d > 0 ? div_np(V - ri + Np - 1) : div_np(ri) + 1;
-  const int64_t jq = -int64_t(d) * Q, jr = -int64_t(d) * ci * V;
-  const int b1 = std::min(std::min(bq, br), Q), b2 = std::min(std::max(bq, br), Q);
-  for (int b = 1; b < b1; ++b) index[b] = v + b * step;
-  v += b1 == bq ? jq : 0;
-  v += b1 == br ? jr : 0;
-  for (int b = b1; b < b2; ++b) index[b] = v + b * step;
-  v += b2 == bq && b1 != bq ? jq : 0;
-  v += b2 == br && b1 != br ? jr : 0;
-  for (int b = b2; b < Q; ++b) index[b] = v + b * step;
-  return false;
-}
-
-void tlm_row_indices(const Geometry& g, int r, int k, int n, int64_t* index) {
-  RowAddress a(g);
-  a.row(r, k);
-  if (a.indices(n, index))
-    for (int b = 1; b < g.cycles_per_row; ++b) index[b] = index[0] + b;
-}
-
-TlmAddressGenerator::TlmAddressGenerator(sc_core::sc_module_name name, const Geometry& g,
-                                         const sc_core::sc_time& memory_cycle, const sc_core::sc_time& quantum,
-                                         int word_bytes)
-    : sc_module(name), geo_(g), tm_(memory_cycle), quantum_(quantum), wb_(word_bytes == 1 ? 1 : 2) {
-  for (int n = 0; n < g.Np; ++n) bank.push_back(std::make_unique<Socket>(("bank_" + std::to_string(n)).c_str()));
+TlmAddressGenerator::TlmAddressGenerator(sc_core::sc_module_name name, const CoreParams& params,
+                                         const RegisterFile& regs, const sc_core::sc_event& frame_start,
+                                         const sc_core::sc_time& memory_cycle, int word_bytes)
+    : sc_module(name), P_(params), regs_(regs), start_(frame_start), tm_(memory_cycle), wb_(word_bytes == 1 ? 1 : 2),
+      unit_(params) {
+  for (int n = 0; n < params.Np; ++n) bank.push_back(std::make_unique<Socket>(("bank_" + std::to_string(n)).c_str()));
   SC_HAS_PROCESS(TlmAddressGenerator);
   SC_THREAD(run);
 }
@@ -78,13 +33,25 @@ void check_response(const tlm::tlm_generic_payload& t, const char* what, int k, 
 }  // namespace
 
 void TlmAddressGenerator::run() {
-  const Geometry& g = geo_;
-  const int V = g.V, Np = g.Np, beats = g.cycles_per_row;
+  for (;;) {
+    wait(start_);
+    frame();
+  }
+}
+
+void TlmAddressGenerator::frame() {
+  const int Np = P_.Np;
+  const int ext_i = int(regs_.get(EXT_I)), ext_j = int(regs_.get(EXT_J)), ext_k = int(regs_.get(EXT_K));
+  const int beats = int(regs_.get(ROW_CYCLES));
+  done_ = false;
+  if (on_frame_start) on_frame_start();
+  quantum_ = tm_ * double(regs_.get(SLICE_CYCLES));
   tlm::tlm_global_quantum::instance().set(quantum_);
   tlm_utils::tlm_quantumkeeper qk;
   qk.reset();
+  unit_.start_frame(regs_);
 
-  const size_t np = static_cast<size_t>(Np), nb = static_cast<size_t>(beats);
+  const size_t np = size_t(Np), nb = size_t(beats);
   std::vector<std::vector<int64_t>> index(np, std::vector<int64_t>(nb));
   const unsigned wb = unsigned(wb_);
   std::vector<std::vector<unsigned char>> data(np, std::vector<unsigned char>(nb * wb));
@@ -109,33 +76,38 @@ void TlmAddressGenerator::run() {
     t.set_byte_enable_ptr(nullptr);
     gather[size_t(n)].index = index[size_t(n)].data();
     gather[size_t(n)].beats = size_t(beats);
-    pipe_of[size_t(n)] = g.bank_of_pipe(n);
+    pipe_of[size_t(n)] = unit_.bank_of_pipe(n);  // the mapping is its own inverse
   }
-  std::vector<uint16_t> row(static_cast<size_t>(V));
+  std::vector<uint16_t> row(static_cast<size_t>(ext_i));
   tlm::tlm_generic_payload wr;
   wr.set_command(tlm::TLM_WRITE_COMMAND);
   wr.set_data_ptr(reinterpret_cast<unsigned char*>(row.data()));
-  wr.set_data_length(unsigned(2 * V));
-  wr.set_streaming_width(unsigned(2 * V));
+  wr.set_data_length(unsigned(2 * ext_i));
+  wr.set_streaming_width(unsigned(2 * ext_i));
   wr.set_byte_enable_ptr(nullptr);
 
-  // The preamble: requests without reads, while the chains of the first slots start.
-  preamble_ = g.preamble_cycles();
-  qk.inc(tm_ * double(preamble_));
+  // frame_start's cycle and the preamble: requests without reads, while the first chains start
+  preamble_ = long(regs_.get(PREAMBLE));
+  qk.inc(tm_ * double(kFrameStart + preamble_));
   sc_core::sc_time end = sc_core::SC_ZERO_TIME;  // absolute: the frame's last composited sample
-  const sc_core::sc_time access = tm_ * double(TlmBank::kAccessLatency);
-
-  RowAddress address(g);
   sc_core::sc_time reading = sc_core::SC_ZERO_TIME;  // the banks' annotations: whole T_m each
-  for (int k = 0; k < V; ++k)
-    for (int r = 0; r < V; ++r) {
-      address.row(r, k);
+  for (int k = 0; k < ext_k; ++k)
+    for (int r = 0; r < ext_j; ++r) {
+      // the row's words, cycle by cycle as the cycle level's address generator forms them
+      unit_.row_start();
+      for (int g = 0; g < beats; ++g) {
+        for (int p = 0; p < Np; ++p) index[size_t(unit_.bank_of_pipe(p))][size_t(g)] = unit_.word(p);
+        unit_.step();
+      }
+      unit_.end_row(r + 1 == ext_j);
       const sc_core::sc_time issue = qk.get_local_time();
       sc_core::sc_time done = issue;
       for (int n = 0; n < Np; ++n) {
         auto& t = rd[size_t(n)];
-        int64_t* ix = index[size_t(n)].data();
-        if (address.indices(n, ix)) {
+        const int64_t* ix = index[size_t(n)].data();
+        bool plain = true;
+        for (int g = 1; g < beats && plain; ++g) plain = ix[g] == ix[0] + g;
+        if (plain) {
           t.clear_extension(&gather[size_t(n)]);
         } else {
           t.set_extension(&gather[size_t(n)]);
@@ -160,9 +132,9 @@ void TlmAddressGenerator::run() {
           for (int b = 0; b < beats; ++b) std::memcpy(&dst[size_t(b) * Np], src + 2 * b, 2);
         }
       }
-      wr.set_address((uint64_t(k) * V + r) * uint64_t(V) * 2);
+      wr.set_address((uint64_t(k) * uint64_t(ext_j) + uint64_t(r)) * uint64_t(ext_i) * 2);
       wr.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-      sc_core::sc_time d = done + access;  // the row's last word leaves its bank
+      sc_core::sc_time d = done;  // the row's last word is asked for (the drain counts the access)
       rows->b_transport(wr, d);
       ++row_transactions_;
       check_response(wr, "WRITE", k, r, -1);
@@ -180,6 +152,7 @@ void TlmAddressGenerator::run() {
   ++syncs_;
   frame_end_ = sc_core::sc_time_stamp();
   done_ = true;
+  done_event_.notify();
 }
 
-}  // namespace ppconv::arch
+}  // namespace ppconv::hw

@@ -6,6 +6,7 @@
 
 #include "golden/error.h"
 #include "golden/shearwarp.h"
+#include "levels/tlm_level.h"
 
 namespace ppconv {
 
@@ -23,11 +24,15 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     r.baseplane = std::move(res.baseplane);
     r.samples = res.samples;
   } else if (level == "golden-fixed") {
-    auto res = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+    auto res = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
     r.baseplane = std::move(res.baseplane);
     r.samples = res.samples;
   } else if (level == "raycast") {
     r.final_image = raycast(p.volume, p.fz, p.transfer, p.render, p.view.image_w, p.view.image_h, &r.samples, threads);
+  } else if (level == "tlm") {
+    TlmOptions t;
+    t.fault = opt.cycle.fault;
+    r = tlm_render_run(p, t);
   } else if (level == "cycle") {
     r = cycle_render_run(p, opt.cycle);
   } else {

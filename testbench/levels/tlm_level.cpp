@@ -1,24 +1,110 @@
 #include "levels/tlm_level.h"
 
-#include "levels/levels.h"
+#include <tlm_utils/simple_initiator_socket.h>
+#include <tlm_utils/tlm_quantumkeeper.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
+#include "driver/driver.h"
+#include "golden/error.h"
 #include "golden/shearwarp.h"
+#include "levels/levels.h"
+#include "modules/core_timing.h"
 #include "modules/tlm_top.h"
 
 namespace ppconv {
+namespace {
+
+using namespace hw;
+
+// The tlm level's host: writes the frame's registers through the register target, one T_m each,
+// then starts the frame and waits for its end.
+class TlmHost : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_initiator_socket<TlmHost> socket{"socket"};
+  TlmHost(sc_core::sc_module_name n, const FrameProgram& prog, TlmTop& top) : sc_module(n), prog_(prog), top_(top) {
+    SC_HAS_PROCESS(TlmHost);
+    SC_THREAD(run);
+  }
+  sc_core::sc_time start_time = sc_core::SC_ZERO_TIME;
+  bool failed = false;
+
+ private:
+  void run() {
+    tlm_utils::tlm_quantumkeeper qk;
+    qk.reset();
+    tlm::tlm_generic_payload t;
+    uint64_t data = 0;
+    t.set_command(tlm::TLM_WRITE_COMMAND);
+    t.set_data_ptr(reinterpret_cast<unsigned char*>(&data));
+    t.set_data_length(8);
+    t.set_streaming_width(8);
+    auto write = [&](uint64_t addr, uint64_t value) {
+      data = value;
+      t.set_address(addr);
+      t.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+      sc_core::sc_time d = qk.get_local_time();
+      socket->b_transport(t, d);
+      qk.set(d);
+      if (t.is_response_error()) failed = true;
+    };
+    for (const auto& [addr, value] : prog_.writes) write(uint64_t(addr) * 8, value);
+    start_time = sc_core::sc_time_stamp() + qk.get_local_time();
+    write(kFrameStartAddress, 1);
+    qk.sync();
+    wait(top_.address_generator->frame_done());
+    sc_core::sc_stop();
+  }
+  const FrameProgram& prog_;
+  TlmTop& top_;
+};
+
+}  // namespace
 
 TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   TlmResult r;
   const auto t0 = std::chrono::steady_clock::now();
+  if (p.cfg.M > kMaxTaps)
+    throw InputError(p.source, p.cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
+                     "M = " + std::to_string(p.cfg.M) + " exceeds the core's " + std::to_string(kMaxTaps) + " taps");
+  for (const auto& f : fault_catalogue())
+    if (f.fault == opt.fault && !f.tlm)
+      throw InputError("--fault", "--fault", std::string("fault ") + f.name + " hits a block the tlm level does not have");
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  arch::TlmTopOptions to;
-  to.quantum_cycles = opt.quantum_cycles;
+  const CoreParams& params = p.cfg.core;
+  FrameSpec fs;
+  fs.core = &params;
+  fs.layout = p.cfg.layout;
+  fs.fz = &p.fz;
+  fs.kernel = p.cfg.kernel;
+  fs.transfer = &p.transfer;
+  fs.border = p.cfg.border;
+  fs.fault = opt.fault;
+  FrameProgram prog;
+  try {
+    prog = program_frame(fs);
+  } catch (const DriverError& e) {
+    throw InputError(p.source, e.field(), e.what());
+  }
+  const sc_core::sc_time tm(p.cfg.memory_cycle_ns, sc_core::SC_NS);
+  const size_t bank_words = size_t(p.cfg.layout.bank_words());
+  TlmTopOptions to;
   to.threads = opt.threads;
-  arch::TlmTop top("tlm_top", p, to);
-  for (const auto& k : opt.pokes) top.poke(k.bank, k.index, k.value);
+  TlmTop top("tlm_top", params, bank_words, size_t(p.fz.base_w) * size_t(p.fz.base_h), tm,
+             TlmBank::word_bytes_for(p.volume.bits), to);
+  // The host's load over the banks' debug ports: the driver's layout, one transfer per bank.
+  {
+    std::vector<std::vector<uint16_t>> words(size_t(params.Np), std::vector<uint16_t>(bank_words, 0));
+    std::vector<uint16_t*> banks;
+    for (auto& w : words) banks.push_back(w.data());
+    load_banks(p.volume, p.cfg.layout, banks);
+    for (int n = 0; n < params.Np; ++n) top.write_words(n, 0, words[size_t(n)].data(), bank_words);
+  }
+  for (const auto& pk : opt.pokes) top.poke(pk.bank, pk.index, pk.value);
+  TlmHost host("host", prog, top);
+  host.socket.bind(top.registers.socket);
   const auto t1 = std::chrono::steady_clock::now();
   try {
     sc_core::sc_start();
@@ -30,28 +116,43 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   const auto t2 = std::chrono::steady_clock::now();
   r.elaborate_s = std::chrono::duration<double>(t1 - t0).count();
   r.simulate_s = std::chrono::duration<double>(t2 - t1).count();
-  const arch::Geometry& g = top.geo;
   const auto& ag = *top.address_generator;
   const auto& cv = *top.convolution;
-  r.baseplane = cv.compositor().image();
+  {
+    const int w = p.fz.base_w, h = p.fz.base_h;
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const Accum& a = top.baseplane.at(x, y);
+        auto& px = img.px[size_t(y) * size_t(w) + size_t(x)];
+        px[0] = float(std::ldexp(double(a.r), -params.fmt.color_bits));
+        px[1] = float(std::ldexp(double(a.g), -params.fmt.color_bits));
+        px[2] = float(std::ldexp(double(a.b), -params.fmt.color_bits));
+        px[3] = float(std::ldexp(double(a.a), -params.fmt.alpha_bits));
+      }
+    r.baseplane = std::move(img);
+  }
   r.samples = cv.samples();
   r.memory_cycle_ns = p.cfg.memory_cycle_ns;
-  r.quantum_ns = top.quantum.to_seconds() * 1e9;
+  r.quantum_ns = ag.quantum().to_seconds() * 1e9;
   r.threads = cv.threads();
-  r.cycles_estimate = std::lround(ag.frame_end() / top.memory_cycle);
+  r.cycles_estimate = std::lround(ag.frame_end() / tm);
+  r.register_write_cycles = std::lround(host.start_time / tm) + 1;
+  r.stream_cycles = r.cycles_estimate - r.register_write_cycles;
   r.reads = ag.read_cycles();
   r.preamble = ag.preamble_cycles();
-  r.latency = r.cycles_estimate - r.reads;
-  r.latency_derived = arch::tlm_latency(g);
+  r.latency = r.stream_cycles - r.reads;
+  r.register_transactions = top.registers.writes() + 1;
   r.bank_transactions = ag.bank_transactions();
   r.row_transactions = ag.row_transactions();
   r.gather_transactions = ag.gather_transactions();
-  r.transactions = r.bank_transactions + r.row_transactions;
+  r.transactions = r.register_transactions + r.bank_transactions + r.row_transactions;
   r.syncs = ag.syncs();
   for (const auto& b : top.bank) r.words_read += b.words_read();
-  r.bank_words = uint64_t(top.bank[0].size());
+  r.bank_words = bank_words;
   r.loaded_bytes = top.loaded_bytes();
   r.frame_done = ag.done() && cv.frame_done();
+  if (host.failed && r.failure.empty()) r.failure = "a register write was refused";
   if (r.failure.empty() && !r.frame_done) r.failure = "the frame did not finish";
   r.sc_errors = sc_core::sc_report_handler::get_count(sc_core::SC_ERROR);
   r.sc_warnings = sc_core::sc_report_handler::get_count(sc_core::SC_WARNING);
@@ -59,66 +160,55 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   return r;
 }
 
-RenderRun tlm_render_run(const Prepared& p) {
-  {
-    const TlmResult t = run_tlm_level(p);
-    const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
-    RenderRun r;
-    r.baseplane = t.baseplane;
-    r.samples = t.samples;
-    r.cycles = t.cycles_estimate;
-    r.wall_s = t.wall_s;
-    const long read_cycles = long(g.read_cycles());
-    const long formula = read_cycles + arch::tlm_latency(g);
-    r.extra["frame"] = {{"read_cycles", t.reads},
-                        {"preamble_cycles", t.preamble},
-                        {"latency_L", t.latency},
-                        {"formula", "cycles = V^3/N_p + L (estimated: the sum of the annotated delays)"}};
-    nlohmann::json groups = nlohmann::json::object();
-    for (int a = 0; a < 3; ++a) groups[std::string(1, "ijk"[a])] = arch::tlm_group_latency(g, a);
-    r.extra["tlm"] = {
-        {"transactions", t.transactions},
-        {"bank_reads", t.bank_transactions},
-        {"gather_reads", t.gather_transactions},
-        {"row_writes", t.row_transactions},
-        {"words_read", t.words_read},
-        {"quantum_ns", t.quantum_ns},
-        {"syncs", t.syncs},
-        {"host_threads", t.threads},
-        {"elaboration_s", t.elaborate_s},
-        {"simulation_s", t.simulate_s},
-        {"cycle_estimate", t.cycles_estimate},
-        {"cycle_level_formula",
-         {{"expression", "V^3/N_p + preamble + 3 + sum over the i, j, k groups of A + (M-1)(1 + period) + 1"},
-          {"read_cycles", read_cycles},
-          {"preamble_cycles", g.preamble_cycles()},
-          {"group_latencies", groups},
-          {"L", arch::tlm_latency(g)},
-          {"cycles", formula},
-          {"estimate_minus_formula", t.cycles_estimate - formula},
-          {"verified",
-           "test_tlm compares the estimate with run_cycle_level's measured count; test_arch checks the "
-           "formula against the cycle level"}}}};
-    // Cross-check against golden-fixed (timed apart: not part of the level's wall time).
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
-    const ImageError e = compare_images(t.baseplane, gold.baseplane);
-    const bool exact = e.max_abs == 0 && gold.samples == t.samples;
-    r.extra["cross_check"] = {{"against", "golden-fixed"},
-                              {"observation", "every base-plane pixel and the sample count"},
-                              {"result", exact ? "bit-exact" : "mismatch"},
-                              {"max_abs", e.max_abs},
-                              {"golden_samples", gold.samples},
-                              {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
-    r.extra["sc_reports"] = {{"errors", t.sc_errors}, {"warnings", t.sc_warnings}};
-    r.extra["simulation_s"] = t.simulate_s;  // sc_start alone, as the cycle level reports it
-    if (!t.failure.empty())
-      r.failure = "tlm: " + t.failure;
-    else if (!exact)
-      r.failure = "cross-check: the base plane differs from golden-fixed (max abs " + std::to_string(e.max_abs) +
-                  ", samples " + std::to_string(t.samples) + " vs " + std::to_string(gold.samples) + ")";
-    return r;
-  }
+RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
+  const TlmResult t = run_tlm_level(p, opt);
+  RenderRun r;
+  r.baseplane = t.baseplane;
+  r.samples = t.samples;
+  r.cycles = t.cycles_estimate;
+  r.wall_s = t.wall_s;
+  r.extra["frame"] = {{"register_write_cycles", t.register_write_cycles},
+                      {"stream_cycles", t.stream_cycles},
+                      {"read_cycles", t.reads},
+                      {"voxels", p.cfg.frame_voxels(p.fz)},
+                      {"voxels_per_pipeline", p.cfg.frame_reads(p.fz)},
+                      {"preamble_cycles", t.preamble},
+                      {"latency_L", t.latency},
+                      {"formula", "cycles = register writes + voxels/N_p + L (estimated: the sum of the annotated delays)"}};
+  r.extra["tlm"] = {{"transactions", t.transactions},
+                    {"register_writes", t.register_transactions},
+                    {"bank_reads", t.bank_transactions},
+                    {"gather_reads", t.gather_transactions},
+                    {"row_writes", t.row_transactions},
+                    {"words_read", t.words_read},
+                    {"quantum_ns", t.quantum_ns},
+                    {"syncs", t.syncs},
+                    {"host_threads", t.threads},
+                    {"elaboration_s", t.elaborate_s},
+                    {"simulation_s", t.simulate_s},
+                    {"cycle_estimate", t.cycles_estimate},
+                    {"verified", "test_tlm compares the estimate with the cycle level's measured count"}};
+  // Cross-check against golden-fixed (timed apart: not part of the level's wall time).
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+  const ImageError e = compare_images(t.baseplane, gold.baseplane);
+  const bool exact = e.max_abs == 0 && gold.samples == t.samples;
+  r.extra["cross_check"] = {{"against", "golden-fixed"},
+                            {"observation", "every base-plane pixel and the sample count"},
+                            {"result", exact ? "bit-exact" : "mismatch"},
+                            {"max_abs", e.max_abs},
+                            {"golden_samples", gold.samples},
+                            {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  r.extra["sc_reports"] = {{"errors", t.sc_errors}, {"warnings", t.sc_warnings}};
+  r.extra["simulation_s"] = t.simulate_s;  // sc_start alone, as the cycle level reports it
+  r.extra["simulated_cycles_per_s"] = t.simulate_s > 0 ? double(t.cycles_estimate) / t.simulate_s : 0.0;
+  if (opt.fault != FAULT_NONE) r.extra["fault"] = fault_name(opt.fault);
+  if (!t.failure.empty())
+    r.failure = "tlm: " + t.failure;
+  else if (!exact)
+    r.failure = "cross-check: the base plane differs from golden-fixed (max abs " + std::to_string(e.max_abs) +
+                ", samples " + std::to_string(t.samples) + " vs " + std::to_string(gold.samples) + ")";
+  return r;
 }
 
 }  // namespace ppconv
