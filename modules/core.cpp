@@ -11,7 +11,7 @@ Core::Core(sc_core::sc_module_name name, const CoreParams& params, const CoreOpt
       weights_(params_, regs_),
       address_generator("address_generator", params_, regs_),
       deskew("deskew", params_, regs_),
-      rendering("rendering", params_, regs_) {
+      rendering("rendering", params_, regs_, !opt.table.on) {
   const size_t Np = size_t(params_.Np);
   bank_req_o.init(Np);
   bank_rdata_i.init(Np);

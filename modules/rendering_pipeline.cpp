@@ -3,8 +3,8 @@
 namespace ppconv::hw {
 
 RenderingPipelines::RenderingPipelines(sc_core::sc_module_name name, const CoreParams& params,
-                                       const RegisterFile& regs)
-    : sc_module(name), P_(params), regs_(regs), s1_(size_t(params.Np)), s2_(size_t(params.Np)) {
+                                       const RegisterFile& regs, bool composite)
+    : sc_module(name), P_(params), regs_(regs), composite_(composite), s1_(size_t(params.Np)), s2_(size_t(params.Np)) {
   smp_i.init(size_t(params.Np));
   bp_rreq_o.init(size_t(params.Np));
   bp_rdata_i.init(size_t(params.Np));
@@ -54,7 +54,7 @@ void RenderingPipelines::tick() {
     const SampleTrace& s = smp_i[size_t(n)].read();
     Stage& a = s1_[size_t(n)];
     a.valid = false;
-    if (s.valid) {
+    if (s.valid && composite_) {
       if (s.u < 0 || s.w < 0 || s.u >= base_w_ || s.w >= base_h_ || s.s >> P_.voxel_bits) {
         ++range_errors_;
         SC_REPORT_ERROR("ppconv/rendering_pipeline", "a sample outside the voxel range or the base plane");

@@ -28,7 +28,9 @@ class RenderingPipelines : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_out<BaseWrite>> bp_wreq_o{"bp_wreq_o"};
   sc_core::sc_out<bool> frame_done_o{"frame_done_o"};
 
-  RenderingPipelines(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs);
+  // composite: false in table mode (the partial sums are identifiers, not samples)
+  RenderingPipelines(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs,
+                     bool composite = true);
   uint64_t samples() const { return samples_; }  // composited this frame
   uint64_t range_errors() const { return range_errors_; }
 
@@ -44,6 +46,7 @@ class RenderingPipelines : public sc_core::sc_module {
   const CoreParams& P_;
   const RegisterFile& regs_;
   Arith arith_;
+  bool composite_ = true;
   int lut_shift_ = 0, base_w_ = 0, base_h_ = 0;
   std::vector<Stage> s1_, s2_;  // per lane: the read issued, the read in the memory
   bool last1_ = false, last2_ = false;

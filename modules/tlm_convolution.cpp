@@ -66,6 +66,12 @@ void TlmConvolution::start_frame() {
   stop_worker();
   const Fault f = regs_.fault();
   frame_ok_ = gen_.start_frame(P_.weight_table);
+  ext_i_ = int(regs_.get(EXT_I));
+  ext_j_ = int(regs_.get(EXT_J));
+  ext_k_ = int(regs_.get(EXT_K));
+  rows_ = voxels_in_ = samples_ = 0;
+  frame_done_ = false;
+  if (timing_only_) return;
   {
     tlm::tlm_generic_payload t;
     t.set_command(tlm::TLM_READ_COMMAND);
@@ -179,7 +185,8 @@ void TlmConvolution::b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& 
   }
   const long s = long(addr / row_bytes);
   const int k = int(s / ext_j_), r = int(s % ext_j_);
-  row(r, k, reinterpret_cast<const uint16_t*>(t.get_data_ptr()));
+  if (!timing_only_) row(r, k, reinterpret_cast<const uint16_t*>(t.get_data_ptr()));
+  else if (k == ext_k_ - 1 && r == ext_j_ - 1) frame_done_ = true;
   ++rows_;
   // The pipelines keep up with the banks: a row costs no time of its own. The frame's last row
   // leaves through the bank access, the three groups, the deskew and the rendering pipelines.

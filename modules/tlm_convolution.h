@@ -56,6 +56,9 @@ class TlmConvolution : public sc_core::sc_module {
   // At frame start: the frame's registers, and the base-plane memory's DMI pointer to composite
   // into (its accumulators, w x h).
   void start_frame();
+  // Timing only: the rows are taken and timed, nothing is computed (no samples).
+  void set_timing_only(bool on) { timing_only_ = on; }
+  bool timing_only() const { return timing_only_; }
   uint64_t samples() const { return samples_; }
   uint64_t rows() const { return rows_; }
   uint64_t voxels_in() const { return voxels_in_; }  // real (not padding) voxels deskewed into slices
@@ -83,7 +86,7 @@ class TlmConvolution : public sc_core::sc_module {
   sc_core::sc_time tm_;
   HostArena& arena_;
   int threads_opt_;
-  bool two_ = false, frame_ok_ = true;
+  bool two_ = false, frame_ok_ = true, timing_only_ = false;
   // the frame
   Accum* base_ = nullptr;
   int base_w_ = 0, base_h_ = 0;

@@ -24,8 +24,9 @@ TlmTop::TlmTop(sc_core::sc_module_name name, const CoreParams& p, size_t bank_wo
   for (int n = 0; n < Np; ++n) address_generator->bank[size_t(n)]->bind(bank[size_t(n)].socket);
   address_generator->rows.bind(convolution->socket);
   convolution->baseplane.bind(baseplane.socket);
+  convolution->set_timing_only(opt.timing_only);
   address_generator->on_frame_start = [this] {
-    baseplane.clear(int(regs.get(BASE_W)), int(regs.get(BASE_H)));
+    if (!convolution->timing_only()) baseplane.clear(int(regs.get(BASE_W)), int(regs.get(BASE_H)));
     convolution->start_frame();
     if (!convolution->frame_ok())
       SC_REPORT_ERROR("ppconv/tlm/top", "the convolution block cannot run the frame (WEIGHT_MODE, or no base-plane DMI)");

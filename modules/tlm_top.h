@@ -24,6 +24,7 @@ namespace ppconv::hw {
 
 struct TlmTopOptions {
   int threads = 0;  // host threads of the convolution block's arithmetic: 1, 2, 0 = TlmConvolution's choice
+  bool timing_only = false;  // the convolution block times the rows but computes nothing
 };
 
 class TlmTop : public sc_core::sc_module {

@@ -12,6 +12,7 @@
 #include "frontend/image_io.h"
 #include "frontend/render.h"
 #include "levels/tables.h"
+#include "modules/register_map.h"
 
 namespace {
 
@@ -112,6 +113,10 @@ int main(int argc, char** argv) {
   render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
   render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
   render->add_flag("--quiet", quiet, "no progress or summary");
+  std::string fault_name;
+  render->add_option("--fault", fault_name,
+                     "tlm and cycle levels: inject a fault of the catalogue into the model under test (`ppconv "
+                     "faults` lists them); the cross-check against golden-fixed must then fail");
   std::string waves, waves_scope, waves_window;
   render->add_option("--waves", waves, "cycle level: dump waves to FILE.fst (or .vcd), with FILE.gtkw beside it");
   render->add_option("--waves-scope", waves_scope,
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
   render->add_option("--waves-window", waves_window, "FIRST:LAST cycles to dump (default: the whole frame)");
 
   auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
+  auto* faults = app.add_subcommand("faults", "List the fault catalogue (--fault NAME), one line each");
 
   auto* compare = app.add_subcommand("compare", "Compare two OpenEXR images: max abs error, RMSE, PSNR");
   std::string ia, ib;
@@ -139,6 +145,8 @@ int main(int argc, char** argv) {
   table->add_option("--V", tV, "Table 3: measure one configuration (with --Np)");
   table->add_option("--Np", tNp, "Table 3: measure one configuration (with --V)");
   table->add_option("--memory-cycle-ns", tm, "Table 4: T_m")->capture_default_str();
+  std::string table_fault;
+  table->add_option("--fault", table_fault, "Table 3: measure with a fault of the catalogue injected");
 
   try {
     app.parse(argc, argv);
@@ -173,7 +181,19 @@ int main(int argc, char** argv) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
     copt.progress = !quiet;
+    auto parse_fault = [](const std::string& name, const char* opt) {
+      ppconv::hw::Fault f = ppconv::hw::FAULT_NONE;
+      if (!name.empty() && !ppconv::hw::find_fault(name, &f)) {
+        std::string list;
+        for (const auto& x : ppconv::hw::fault_catalogue()) list += (list.empty() ? "" : ", ") + std::string(x.name);
+        throw ppconv::InputError(name, opt, "unknown fault (the catalogue: " + list + ")");
+      }
+      return f;
+    };
+    copt.fault = parse_fault(fault_name, "--fault");
     if (*render) {
+      if (!fault_name.empty() && level != "cycle" && level != "tlm")
+        throw ppconv::InputError(fault_name, "--fault", "faults are injected into the model under test: --level cycle or tlm");
       if (!waves.empty() && !level.empty() && level != "cycle")
         throw ppconv::InputError(waves, "--waves", "waves come from the cycle level (--level cycle)");
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
@@ -183,16 +203,23 @@ int main(int argc, char** argv) {
       for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, ppconv::builtin_description(s).c_str());
       return 0;
     }
+    if (*faults) {
+      for (const auto& f : ppconv::hw::fault_catalogue())
+        std::printf("%-22s %-10s %s\n", f.name, f.tlm ? "cycle,tlm" : "cycle", f.what);
+      return 0;
+    }
     if (*compare) return cmd_compare(ia, ib, max_rmse, json);
     if (*table) {
       if ((tV > 0) != (tNp > 0)) throw ppconv::InputError("--V", "--Np", "Table 3 needs both --V and --Np");
       if (!(tm > 0) || !std::isfinite(tm) || tm > 1e6)
         throw ppconv::InputError("--memory-cycle-ns", "--memory-cycle-ns", "must be a positive number of ns");
-      if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024))
-        throw ppconv::InputError("--V", "--Np", "N_p must divide V (V <= 1024)");
+      if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024 || (tNp & (tNp - 1)) != 0))
+        throw ppconv::InputError("--V", "--Np", "N_p must be a power of two that divides V (V <= 1024)");
+      const ppconv::hw::Fault tf = parse_fault(table_fault, "--fault");
+      if (tf != ppconv::hw::FAULT_NONE && table_n != 3) throw ppconv::InputError(table_fault, "--fault", "only Table 3 measures a faulted design");
       nlohmann::json t = table_n == 1   ? ppconv::table1()
                          : table_n == 2 ? ppconv::table2()
-                         : table_n == 3 ? ppconv::table3(tV, tNp)
+                         : table_n == 3 ? ppconv::table3(tV, tNp, tf)
                                         : ppconv::table4(tm);
       if (table_json) std::printf("%s\n", t.dump(1).c_str());
       else std::printf("%s", ppconv::format_table(table_n, t).c_str());

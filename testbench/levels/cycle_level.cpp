@@ -142,6 +142,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   sc_core::sc_clock clk("clk", sc_core::sc_time(p0.cfg.memory_cycle_ns, sc_core::SC_NS));
   CoreOptions copt;
   copt.side_band = opt.side_band;
+  copt.table = opt.table;
   System sys("top", params, size_t(p0.cfg.layout.bank_words()), base_words, copt);
   sys.clk_i(clk);
   {
@@ -192,6 +193,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     probe->clk(clk);
   }
   r.resources = resources(sys);
+  if (opt.on_elaborate) opt.on_elaborate(sys, host);
   const auto ts = std::chrono::steady_clock::now();
   const sc_core::sc_time cycle(p0.cfg.memory_cycle_ns, sc_core::SC_NS);
   if (opt.progress && bound > 1000000) {

@@ -5,6 +5,7 @@
 // SystemC elaborates once per process: call this once per process.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,15 @@
 #include "golden/image.h"
 #include "levels/job.h"
 #include "levels/wave_probe.h"
+#include "modules/convolution_group.h"
 #include "modules/register_map.h"
+
+namespace ppconv::hw {
+class System;
+}
+namespace ppconv {
+class Host;
+}
 
 namespace ppconv {
 
@@ -24,6 +33,10 @@ struct CycleOptions {
   bool side_band = true;             // false: the observation side band cleared at its source
   WaveOptions waves;  // opt-in: --waves FILE.fst [--waves-scope ...] [--waves-window FIRST:LAST]
   bool progress = false;  // progress lines on stderr for frames of over a million cycles
+  hw::TableMode table;    // Tables 1 and 2: identifier weights, no rounding, no compositing
+  // Called once the system is elaborated, before the simulation starts (the tables attach their
+  // recorders here); the host's frame 0 starts at its edge host.frames()[0].start.
+  std::function<void(hw::System&, Host&)> on_elaborate;
 };
 
 struct CycleFrame {

@@ -92,10 +92,11 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   const size_t bank_words = size_t(p.cfg.layout.bank_words());
   TlmTopOptions to;
   to.threads = opt.threads;
-  TlmTop top("tlm_top", params, bank_words, size_t(p.fz.base_w) * size_t(p.fz.base_h), tm,
+  to.timing_only = opt.timing_only;
+  TlmTop top("tlm_top", params, bank_words, opt.timing_only ? 1 : size_t(p.fz.base_w) * size_t(p.fz.base_h), tm,
              TlmBank::word_bytes_for(p.volume.bits), to);
   // The host's load over the banks' debug ports: the driver's layout, one transfer per bank.
-  {
+  if (!opt.timing_only) {
     std::vector<std::vector<uint16_t>> words(size_t(params.Np), std::vector<uint16_t>(bank_words, 0));
     std::vector<uint16_t*> banks;
     for (auto& w : words) banks.push_back(w.data());
@@ -118,7 +119,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   r.simulate_s = std::chrono::duration<double>(t2 - t1).count();
   const auto& ag = *top.address_generator;
   const auto& cv = *top.convolution;
-  {
+  if (!opt.timing_only) {
     const int w = p.fz.base_w, h = p.fz.base_h;
     Image img(w, h);
     for (int y = 0; y < h; ++y)

@@ -22,6 +22,9 @@ struct TlmOptions {
   // image and every count are the same either way.
   int threads = 0;
   hw::Fault fault = hw::FAULT_NONE;  // a fault of the catalogue (one the tlm level has the block for)
+  // Timing only: the transactions and their annotations, no arithmetic and no load (the banks stay
+  // empty); the cycle estimate is the same. (Table 4's whole frames at large V.)
+  bool timing_only = false;
   // Words written through a bank target's debug transport after the host's load (the test that
   // the data really come from the banks).
   struct Poke {
