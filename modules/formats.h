@@ -22,9 +22,11 @@ struct Formats {
   int alpha_bits = 16;       // A: opacity accumulator, Q1.A
   Rounding rounding = Rounding::nearest;  // every rounding of the data path
   bool saturate = true;      // stage registers saturate (true) or wrap (false)
+  int stage_width = 0;       // the stage registers' width; 0 = auto (stage_bits)
 
   // a and b are signed, voxel_bits + G + 2 wide: a sign bit and a bit for lagrange3's overshoot
-  int stage_bits() const { return voxel_bits + guard_bits + 2; }
+  // (which then never saturates); a narrower stage_width makes the saturation or wrap reachable.
+  int stage_bits() const { return stage_width ? stage_width : voxel_bits + guard_bits + 2; }
   int lut_index() const { return lut_index_bits ? lut_index_bits : (voxel_bits < 12 ? voxel_bits : 12); }
   // F for a core built for sides up to V and M taps: dda_frac_bits, or when 0 the auto rule
   // P + ceil(log2 V) + ceil(log2 M) + 2, which keeps the DDA's accumulated error below one weight

@@ -365,18 +365,18 @@ done
 run render base.toml --level cycle --out "$T/o-cycle"
 check "render --level cycle exits 0 (cross-checked bit-exact)" test "$rc" -eq 0
 json_checks "$T/o-cycle/report.json" "cycle report: level cycle | j['level'] == 'cycle'
-cycle report: cycles = V^3/N_p + L | j['cycles'] == j['frame']['read_cycles'] + j['frame']['latency_L'] and j['frame']['read_cycles'] == j['config']['V'] ** 3 // j['config']['Np']
+cycle report: cycles = register writes + voxels/N_p + L | j['cycles'] == j['frame']['register_write_cycles'] + j['frame']['read_cycles'] + j['frame']['latency_L'] and j['frame']['read_cycles'] == j['frame']['voxels'] // j['config']['Np']
 cycle report: cross-check bit-exact | j['cross_check']['result'] == 'bit-exact'
 cycle report: resources counted from the elaborated modules | j['resources']['source'] == 'elaborated modules' and j['resources']['multipliers'] == 3 * j['config']['M'] * j['config']['Np']
 cycle report: no SystemC errors or warnings | j['sc_reports'] == {'errors': 0, 'warnings': 0}
 cycle report: cycles_per_s | j['cycles_per_s'] > 0"
-run render base.toml --level cycle --out "$T/o-waves" --waves "$T/o-waves/w.fst" --waves-window 10:40 --waves-scope 'top.pipe[1]'
+run render base.toml --level cycle --out "$T/o-waves" --waves "$T/o-waves/w.fst" --waves-window 10:40 --waves-scope 'top.core.pipe[1]'
 check "--waves exits 0" test "$rc" -eq 0
 check "--waves writes the dump" test -s "$T/o-waves/w.fst"
 check "--waves writes the GTKWave save file beside it" test -s "$T/o-waves/w.gtkw"
 check "the save file names the dump relative to its folder" grep -qx '\[dumpfile\] "w.fst"' "$T/o-waves/w.gtkw"
 check "the save file groups pipe[1]'s stages" grep -qx -- '-pipe\[1\] i_group' "$T/o-waves/w.gtkw"
-check "the scope leaves out the other pipelines" test -z "$(grep -F 'top.pipe[0]' "$T/o-waves/w.gtkw")"
+check "the scope leaves out the other pipelines" test -z "$(grep -F 'top.core.pipe[0]' "$T/o-waves/w.gtkw")"
 check "the run prints the gtkwave command" grep -qF "gtkwave $T/o-waves/w.fst $T/o-waves/w.gtkw" "$T/out.txt"
 expect_bad "--waves to a .txt file" "$T/o-wbad" w.txt --waves -- render base.toml --level cycle --waves w.txt --out "$T/o-wbad"
 expect_bad "--waves-window without a colon" "$T/o-wwin" --waves-window -- \

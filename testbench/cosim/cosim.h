@@ -42,6 +42,7 @@ class Cosim {
   virtual uint64_t checked_samples() const = 0;
   virtual uint64_t checked_writes() const = 0;
   virtual uint64_t golden_samples() const = 0;
+  virtual const Image& golden_baseplane() const = 0;  // golden-fixed's base plane of the frame
 };
 
 // What golden-fixed needs for a frame.
@@ -52,6 +53,7 @@ struct CosimFrame {
   Formats fmt;
   const TransferFunction* transfer = nullptr;
   bool border = false;
+  int Np = 1;  // the deskew's contract: slot i goes to rendering pipeline i mod N_p
 };
 
 // The golden-fixed checker: renders the frame with golden-fixed, then expects every enabled sample

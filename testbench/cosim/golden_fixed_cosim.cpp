@@ -14,6 +14,7 @@ class GoldenFixedCosim : public Cosim {
       : fz_(*f.fz), ref_(f.fmt, *f.transfer, f.fz->base_w, f.fz->base_h) {
     // the slots golden-fixed serves: [lo, N + hi) along i and j, [0, N_k) along k
     const int M = f.kernel.M, off = f.kernel.first_tap_offset();
+    np_ = f.Np;
     lo_ = f.border ? -(M - 1 + off) : 0;
     ni_ = fz_.Ni - lo_ + (f.border ? -off : 0);
     nj_ = fz_.Nj - lo_ + (f.border ? -off : 0);
@@ -40,6 +41,13 @@ class GoldenFixedCosim : public Cosim {
     const size_t at = inside ? this->at(s.i, s.j, s.k) : 0;
     const int32_t want = inside ? s_[at] : kNone;
     const uint32_t want_uw = inside ? uw_[at] : 0;
+    const int lane = ((s.i % np_) + np_) % np_;
+    if (s.lane != lane) {
+      std::ostringstream os;
+      os << "rendering pipeline " << s.lane << " sample (i,j,k)=(" << s.i << "," << s.j << "," << s.k << ") cycle " << cycle
+         << ": the deskew routed it to rendering pipeline " << s.lane << ", expected " << lane << " (i mod N_p)";
+      return fail(os.str());
+    }
     if (want < 0 || int64_t(want) != s.s || want_uw != ((uint32_t(s.w) << 16) | uint32_t(s.u))) {
       std::ostringstream os;
       os << "rendering pipeline " << s.lane << " sample (i,j,k)=(" << s.i << "," << s.j << "," << s.k << ") cycle " << cycle
@@ -104,6 +112,7 @@ class GoldenFixedCosim : public Cosim {
   uint64_t checked_samples() const override { return checked_samples_; }
   uint64_t checked_writes() const override { return checked_writes_; }
   uint64_t golden_samples() const override { return golden_samples_; }
+  const Image& golden_baseplane() const override { return golden_; }
 
  private:
   static constexpr int32_t kNone = -1, kSeen = -2;
@@ -116,7 +125,7 @@ class GoldenFixedCosim : public Cosim {
   }
   const Factorization& fz_;
   FixedCompositor ref_;  // the base plane as golden-fixed composites the samples the core sent
-  int lo_ = 0, ni_ = 0, nj_ = 0;
+  int lo_ = 0, ni_ = 0, nj_ = 0, np_ = 1;
   std::vector<int32_t> s_;    // by slot: golden-fixed's sample, kNone, or kSeen once the core sent it
   std::vector<uint32_t> uw_;  // its ray, w << 16 | u
   // The samples a rendering pipeline has taken and not yet written back, in order (a few cycles).

@@ -27,7 +27,7 @@ const std::map<std::string, std::set<std::string>>& known_keys() {
       {"hardware", {"pipelines", "memory_cycle_ns", "V"}},
       {"format",
        {"weight_frac_bits", "phase_bits", "guard_bits", "dda_frac_bits", "lut_bits", "lut_index_bits", "color_bits",
-        "alpha_bits", "rounding", "saturation"}},
+        "alpha_bits", "rounding", "saturation", "stage_bits"}},
       {"render", {"level", "classification", "opacity_correction", "opacity_bits", "raycast_mipmap", "raycast_supersample"}},
   };
   return k;
@@ -230,6 +230,7 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   f.lut_index_bits = r.integer("format", "lut_index_bits", f.lut_index_bits);
   f.color_bits = r.integer("format", "color_bits", f.color_bits);
   f.alpha_bits = r.integer("format", "alpha_bits", f.alpha_bits);
+  f.stage_width = r.integer("format", "stage_bits", f.stage_width);
   const std::string rnd = r.str("format", "rounding", "nearest");
   if (rnd == "nearest") f.rounding = Rounding::nearest;
   else if (rnd == "truncate") f.rounding = Rounding::truncate;

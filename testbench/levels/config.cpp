@@ -30,6 +30,11 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   if (c.V % c.Np != 0)
     throw InputError(file, "hardware.pipelines", "N_p = " + std::to_string(c.Np) + " does not divide V = " +
                                                      std::to_string(c.V));
+  if (fmt.stage_width != 0 &&
+      (fmt.stage_width < voxel_bits + 1 || fmt.stage_width > voxel_bits + fmt.guard_bits + 2))
+    throw InputError(file, "format.stage_bits",
+                     std::to_string(fmt.stage_width) + " is out of range " + std::to_string(voxel_bits + 1) + ".." +
+                         std::to_string(voxel_bits + fmt.guard_bits + 2) + " (0: voxel_bits + guard_bits + 2)");
   hw::CoreRequest req;
   req.pipelines = pipelines;
   req.taps = std::min(kernel.M, hw::kMaxTaps);
@@ -37,6 +42,7 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   req.max_base = std::max(1, base_max);
   req.formats = fmt;
   req.formats.voxel_bits = voxel_bits;
+  req.formats.dda_frac_bits = fmt.dda_bits(c.V, kernel.M);  // with the kernel's own M (the golden levels take M > 9)
   req.weight_table = kernel.antialiasing();
   try {
     c.core = hw::derive_core_params(req);

@@ -166,6 +166,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       cf.fmt = p.cfg.fmt;
       cf.transfer = &p.transfer;
       cf.border = p.cfg.border;
+      cf.Np = p.cfg.Np;
       cosims[f] = make_golden_fixed_cosim(cf);
     }
   Cosim* cosim = nullptr;
@@ -176,6 +177,10 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     if (probe) probe->sideband = SideBandDecoder(host.frames()[size_t(f)].program, params.Np);
     cosim = cosims[size_t(f)].get();
     mon.cosim = cosim;
+    if (cosim) {
+      out[size_t(f)].golden_samples = cosim->golden_samples();
+      out[size_t(f)].golden_baseplane = cosim->golden_baseplane();
+    }
   };
   host.on_end = [&](int f) {
     CycleFrame& o = out[size_t(f)];

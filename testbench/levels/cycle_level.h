@@ -50,6 +50,8 @@ struct CycleFrame {
   long latency = 0;                // stream_cycles - read_cycles: the fixed latency L
   uint64_t voxels = 0;             // streamed: EXT_I EXT_J N_k
   long row_cycles = 0, slice_cycles = 0;  // the delays this frame programmed (j-, k-delay)
+  uint64_t golden_samples = 0;  // golden-fixed's, as the checker rendered the frame
+  Image golden_baseplane;
   bool mismatch = false;
   std::string first_mismatch;  // "rendering pipeline 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
 };

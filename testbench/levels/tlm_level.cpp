@@ -71,7 +71,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
                      "M = " + std::to_string(p.cfg.M) + " exceeds the core's " + std::to_string(kMaxTaps) + " taps");
   for (const auto& f : fault_catalogue())
     if (f.fault == opt.fault && !f.tlm)
-      throw InputError("--fault", "--fault", std::string("fault ") + f.name + " hits a block the tlm level does not have");
+      throw InputError(f.name, "--fault", "the fault hits a block the tlm level does not have (the cycle level has it)");
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   const CoreParams& params = p.cfg.core;
   FrameSpec fs;

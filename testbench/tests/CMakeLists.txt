@@ -24,7 +24,7 @@ find_program(PPCONV_VCD2FST vcd2fst)
 target_compile_definitions(ppconv_wave_tests PRIVATE
   PPCONV_FST2VCD="${PPCONV_FST2VCD}" PPCONV_VCD2FST="${PPCONV_VCD2FST}")
 ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
-ppconv_test(ppconv_cycle_tests cycle 900 test_arch.cpp)
+ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
 
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)

@@ -840,9 +840,10 @@ TEST(ConfigElaboration, VIsTheLargestSidePaddedToAMultipleOfNp) {
   EXPECT_EQ(elab({5, 10, 7}, 4).V, 12);
   EXPECT_EQ(elab({5, 7, 10}, 4).V, 12);
   EXPECT_EQ(elab({10, 7, 5}, 1).V, 10);
-  EXPECT_EQ(elab({10, 7, 5}, 5).V, 10);
-  EXPECT_EQ(elab({10, 7, 5}, 3).V, 12);
+  EXPECT_EQ(elab({10, 7, 5}, 2).V, 10);
   EXPECT_EQ(elab({10, 7, 5}, 8).V, 16);
+  // each side is stored padded on its own: the layout's extents
+  EXPECT_EQ(elab({10, 7, 5}, 4).layout.ext, (std::array<int, 3>{12, 8, 8}));
   EXPECT_EQ(elab({16, 16, 16}, 4).V, 16);  // no padding when it divides
   EXPECT_EQ(elab({1, 1, 1}, 4).V, 4);
 }
@@ -872,7 +873,9 @@ TEST(ConfigElaboration, VSmallerThanTheVolumeNamesHardwareV) {
 
 TEST(ConfigElaboration, VAbove4096NamesHardwareV) {
   EXPECT_TRUE(throws_input_error([] { elab({8, 8, 8}, 4, 4100); }, "hardware.V", "cfg.toml"));
-  EXPECT_TRUE(throws_input_error([] { elab({4096, 8, 8}, 3); }, "hardware.V", "cfg.toml"));  // pads to 4098
+  EXPECT_TRUE(throws_input_error([] { elab({4096, 8, 8}, 4); }, "hardware.V", "cfg.toml"));
+  // the hardware's N_p is a power of two
+  EXPECT_TRUE(throws_input_error([] { elab({12, 8, 8}, 3); }, "hardware.pipelines", "cfg.toml"));  // pads to 4098
 }
 
 TEST(ConfigElaboration, PipelinesAndMemoryCycleOutOfRangeAreInputErrors) {
@@ -885,30 +888,6 @@ TEST(ConfigElaboration, PipelinesAndMemoryCycleOutOfRangeAreInputErrors) {
                                  "hardware.memory_cycle_ns", "cfg.toml"));
   EXPECT_TRUE(throws_input_error([&] { elaborate({8, 8, 8}, 8, k, Formats{}, 4, std::nan(""), "cfg.toml"); },
                                  "hardware.memory_cycle_ns", "cfg.toml"));
-}
-
-TEST(ConfigElaboration, Table3DelaysFollowVAndNp) {
-  // Table 3: j-delay V/N_p, k-delay V^2/N_p, left-folding delay V/N_p, folding delay 1.
-  for (int V : {4, 8, 12, 16, 64, 256, 1024})
-    for (int Np : {1, 2, 4, 8}) {
-      if (V % Np) continue;
-      SCOPED_TRACE("V " + std::to_string(V) + " Np " + std::to_string(Np));
-      const Config c = elab({V, V, V}, Np);
-      ASSERT_EQ(c.V, V);
-      EXPECT_EQ(c.j_delay(), V / Np);
-      EXPECT_EQ(c.k_delay(), long(V) * V / Np);
-      EXPECT_EQ(c.left_folding_delay(), V / Np);
-      EXPECT_EQ(c.folding_delay(), 1);
-      EXPECT_EQ(c.frame_reads(), uint64_t(V) * V * V / Np);
-    }
-}
-
-TEST(ConfigElaboration, Table3DelaysUseThePaddedV) {
-  const Config c = elab({10, 7, 5}, 4);  // V = 12
-  EXPECT_EQ(c.j_delay(), 3);
-  EXPECT_EQ(c.k_delay(), 36);
-  EXPECT_EQ(c.left_folding_delay(), 3);
-  EXPECT_EQ(c.frame_reads(), 432u);
 }
 
 TEST(ConfigElaboration, DdaFracBitsAutoIsPPlusLog2VPlusLog2MPlus2) {

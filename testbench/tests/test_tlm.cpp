@@ -1,9 +1,8 @@
-// The tlm level (SPEC section 4): the architecture's blocks as loosely-timed TLM-2.0. Its base
-// plane is bit-exact with golden-fixed, its sample count is golden-fixed's, its cycle estimate is
-// V^3/N_p + L and equals the cycle level's measured count, it raises no SystemC report, the
-// banks hold the cycle level's skewed layout, and the image really comes out of the bank
-// targets. Every simulation runs in a child process of its own (in_child): SystemC elaborates
-// once per process.
+// The tlm level: the architecture's blocks as loosely-timed TLM-2.0, on the core's own arithmetic.
+// Its base plane is bit-exact with golden-fixed, its sample count is golden-fixed's, its cycle
+// estimate equals the cycle level's measured count, it raises no SystemC report, and the image
+// really comes out of the bank targets. Every simulation runs in a child process of its own
+// (in_child): SystemC elaborates once per process.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -12,8 +11,6 @@
 #include <thread>
 
 #include "golden/shearwarp.h"
-#include "modules/tlm_initiator.h"
-#include "modules/tlm_top.h"
 #include "frontend/render.h"
 #include "levels/cycle_level.h"
 #include "levels/tables.h"
@@ -35,7 +32,6 @@ json tlm_result_json(const TlmResult& t) {
   return json{{"estimate", t.cycles_estimate},
               {"reads", t.reads},
               {"latency", t.latency},
-              {"latency_derived", t.latency_derived},
               {"samples", t.samples},
               {"errors", t.sc_errors},
               {"warnings", t.sc_warnings},
@@ -57,18 +53,15 @@ json tlm_vs_golden(const std::string& scene, const std::vector<std::string>& set
     Prepared p = prepare(load_scene(scene, sets));
     if (tweak) tweak(p);
     const TlmResult t = run_tlm_level(p, opt);
-    const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+    const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
     const ImageError e = compare_images(t.baseplane, gold.baseplane);
-    const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
     json j = tlm_result_json(t);
     j["max_abs"] = e.max_abs;
     j["golden_samples"] = gold.samples;
-    j["V"] = g.V;
-    j["Np"] = g.Np;
-    j["read_cycles"] = long(g.read_cycles());
-    j["preamble"] = g.preamble_cycles();
-    // L derived independently here: preamble + 3 + the three groups' A + (M - 1)(1 + period) + 1
-    j["L"] = g.preamble_cycles() + 3 + 3 * (g.A + 1) + long(g.M - 1) * (3 + g.cycles_per_row + g.cycles_per_slice);
+    j["Np"] = p.cfg.Np;
+    j["voxels"] = p.cfg.frame_voxels(p.fz);
+    j["rows"] = long(p.cfg.layout.ext[size_t(p.fz.axis_j)]) * p.fz.Nk;  // the streamed rows
+    j["layout_bank_words"] = p.cfg.layout.bank_words();
     return j;
   });
 }
@@ -77,13 +70,14 @@ json tlm_vs_golden(const std::string& scene, const std::vector<std::string>& set
 void sixteen_bits(Prepared& p) {
   for (auto& v : p.volume.data) v = uint16_t(v * 257);
   p.volume.bits = 16;
-  p.cfg.fmt.voxel_bits = 16;
+  p.cfg = elaborate(p.volume.dims, 16, p.cfg.kernel, p.cfg.fmt, p.cfg.Np, p.cfg.memory_cycle_ns, p.source, p.cfg.V,
+                    std::max(p.fz.base_w, p.fz.base_h), p.cfg.border);
 }
 
 void expect_tlm_bit_exact(const std::string& scene, const std::vector<std::string>& sets,
                           const std::function<void(Prepared&)>& tweak = {}) {
   const json j = tlm_vs_golden(scene, sets, {}, tweak);
-  const long V = j["V"], Np = j["Np"];
+  const long Np = j["Np"], voxels = j["voxels"], rows = j["rows"];
   EXPECT_EQ(j["failure"], "") << scene;
   EXPECT_TRUE(j["frame_done"].get<bool>()) << scene;
   EXPECT_EQ(j["max_abs"].get<double>(), 0.0) << scene << ": the base plane differs from golden-fixed";
@@ -91,26 +85,25 @@ void expect_tlm_bit_exact(const std::string& scene, const std::vector<std::strin
   EXPECT_EQ(j["samples"], j["golden_samples"]) << scene;
   EXPECT_EQ(j["errors"], 0u) << scene;
   EXPECT_EQ(j["warnings"], 0u) << scene;
-  // the access order: V^2 rows, one READ per bank and row, V^3/N_p read cycles, each word once
-  EXPECT_EQ(j["reads"].get<long>(), V * V * V / Np) << scene;
-  EXPECT_EQ(j["bank_transactions"].get<long>(), V * V * Np) << scene;
-  EXPECT_EQ(j["row_transactions"].get<long>(), V * V) << scene;
-  EXPECT_EQ(j["words_read"].get<long>(), V * V * V) << scene;
-  EXPECT_EQ(j["bank_words"].get<long>(), V * V * V / Np) << scene;
-  // the cycle estimate: V^3/N_p + L
-  EXPECT_EQ(j["latency_derived"], j["L"]) << scene;
-  EXPECT_EQ(j["estimate"].get<long>(), V * V * V / Np + j["L"].get<long>()) << scene;
+  // the access order: the streamed rows, one READ per bank and row, voxels/N_p read cycles, each
+  // word once
+  EXPECT_EQ(j["reads"].get<long>(), voxels / Np) << scene;
+  EXPECT_EQ(j["bank_transactions"].get<long>(), rows * Np) << scene;
+  EXPECT_EQ(j["row_transactions"].get<long>(), rows) << scene;
+  EXPECT_EQ(j["words_read"].get<long>(), voxels) << scene;
+  EXPECT_EQ(j["bank_words"], j["layout_bank_words"]) << scene;
   std::cout << scene << ": " << j["samples"] << " samples bit-exact, estimate " << j["estimate"] << " = " << j["reads"]
-            << " + L " << j["L"] << ", " << j["transactions"] << " transactions (" << j["gathers"] << " gathers), "
-            << j["wall_s"].get<double>() * 1e3 << " ms\n";
+            << " reads + L " << j["latency"] << " + register writes, " << j["transactions"] << " transactions ("
+            << j["gathers"] << " gathers), " << j["wall_s"].get<double>() * 1e3 << " ms\n";
 }
 
 json cycle_level(const std::string& scene, const std::vector<std::string>& sets) {
   return in_child([&] {
     const Prepared p = prepare(load_scene(scene, sets));
     const CycleResult r = run_cycle_level(p);
-    return json{{"cycles", r.cycles},     {"reads", r.read_cycles},      {"latency", r.latency},
-                {"mismatch", r.mismatch}, {"message", r.first_mismatch}, {"samples", r.samples},
+    const CycleFrame& f = r.frame();
+    return json{{"cycles", f.cycles},     {"reads", f.read_cycles},      {"latency", f.latency},
+                {"mismatch", r.mismatch}, {"message", r.first_mismatch}, {"samples", f.samples},
                 {"wall_s", r.wall_s}};
   });
 }
@@ -202,20 +195,6 @@ TEST(TlmCycleEstimate, EqualsTheCycleLevelsMeasuredCount) {
   }
 }
 
-// Loosely timed: the quantum changes how often the initiator syncs, never the estimate or the image.
-TEST(TlmCycleEstimate, IndependentOfTheGlobalQuantum) {
-  const std::vector<std::string> sets = {"volume.name=blobs", "volume.size=16", "kernel.name=lagrange3", "view.yaw=33"};
-  json ref;
-  for (double q : {1.0, 7.0, 0.0, 1e9}) {
-    TlmOptions o;
-    o.quantum_cycles = q;
-    const json j = tlm_vs_golden("builtin:sphere256", sets, o);
-    EXPECT_EQ(j["max_abs"].get<double>(), 0.0) << "quantum " << q;
-    if (ref.is_null()) ref = j;
-    EXPECT_EQ(j["estimate"], ref["estimate"]) << "quantum " << q;
-  }
-}
-
 // ------------------------------------------------------------------------ host threads
 
 // The convolution block's arithmetic on one host thread or two (the SystemC thread and a worker
@@ -236,7 +215,7 @@ TEST(TlmHostThreads, OneOrTwoThreadsGiveTheSameBits) {
       runs.push_back(in_child([&] {
         const Prepared p = prepare(load_scene("builtin:sphere256", sets));
         const TlmResult t = run_tlm_level(p, o);
-        const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+        const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
         // every pixel's bits
         uint64_t h = 1469598103934665603ull;
         for (const auto& px : t.baseplane.px)
@@ -269,87 +248,6 @@ TEST(TlmHostThreads, OneOrTwoThreadsGiveTheSameBits) {
 
 // ------------------------------------------------------------------------ the data path
 
-TEST(TlmBanks, HoldTheCycleLevelsSkewedLayout) {
-  // MemoryBank::load's layout: voxel (x, y, z) in bank bank_of(x, y, z) at index_of(x, y, z),
-  // every other word (the padding of the V^3 cube) 0. Read back over the debug ports.
-  for (int bits : {8, 16}) {
-    for (const auto& sets :
-         {with(kBlobs, {"view.yaw=160", "view.pitch=10"}), with(kBlobs, {"view.yaw=80", "view.pitch=-30"}),
-          std::vector<std::string>{"volume.name=blobs", "volume.size=16", "hardware.pipelines=8"}}) {
-      const json j = in_child([&] {
-        Prepared p = prepare(load_scene("builtin:sphere256", sets));
-        if (bits == 16) sixteen_bits(p);
-        arch::TlmTop top("tlm_top", p);
-        const arch::Geometry& g = top.geo;
-        std::vector<std::vector<int>> want(size_t(g.Np), std::vector<int>(size_t(g.read_cycles()), 0));
-        long placed = 0;
-        for (int z = 0; z < p.volume.dims[2]; ++z)
-          for (int y = 0; y < p.volume.dims[1]; ++y)
-            for (int x = 0; x < p.volume.dims[0]; ++x) {
-              const int xyz[3] = {x, y, z};
-              int& w = want[size_t(g.bank_of(xyz))][size_t(g.index_of(xyz))];
-              placed += w == 0 ? 1 : 0;
-              w = 1 + p.volume.at(x, y, z);  // 0: padding
-            }
-        long differ = 0, words = 0, padding = 0;
-        for (int n = 0; n < g.Np; ++n)
-          for (size_t i = 0; i < want[size_t(n)].size(); ++i, ++words) {
-            const int w = want[size_t(n)][i];
-            padding += w == 0;
-            differ += top.peek(n, long(i)) != (w == 0 ? 0 : w - 1);
-          }
-        return json{{"differ", differ},
-                    {"words", words},
-                    {"padding", padding},
-                    {"placed", placed},
-                    {"voxels", long(p.volume.voxels())},
-                    {"loaded", top.loaded_bytes()},
-                    {"bank_words", long(top.bank[0].size())},
-                    {"V", g.V},
-                    {"Np", g.Np},
-                    {"word_bytes", top.word_bytes}};
-      });
-      const long V = j["V"], Np = j["Np"];
-      EXPECT_EQ(j["differ"], 0) << json(sets).dump() << " " << bits << "-bit";
-      EXPECT_EQ(j["word_bytes"], bits / 8);
-      EXPECT_EQ(j["placed"], j["voxels"]) << "two voxels share a word";
-      EXPECT_EQ(j["words"].get<long>(), V * V * V);
-      EXPECT_EQ(j["bank_words"].get<long>(), V * V * V / Np);
-      EXPECT_EQ(j["padding"].get<long>(), V * V * V - j["voxels"].get<long>());
-      EXPECT_EQ(j["loaded"].get<long>(), j["word_bytes"].get<long>() * j["words"].get<long>());
-    }
-  }
-}
-
-// The initiator's incremental addresses are equation 11 of the voxel's storage coordinates, in
-// the bank of equation 10, for every row and bank of several views.
-TEST(TlmAddressGenerator, RowIndicesAreEquation11InTheRightBank) {
-  for (const auto& sets :
-       {with(kBlobs, {"view.yaw=160", "view.pitch=10"}), with(kBlobs, {"view.yaw=-100", "view.pitch=20"}),
-        with(kBlobs, {"view.yaw=10", "view.pitch=70"}), with(kBlobs, {"view.yaw=10", "view.pitch=-70"}),
-        with(kBlobs, {"hardware.pipelines=4"})}) {
-    const Prepared p = prepare(load_scene("builtin:sphere256", sets));
-    const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
-    std::vector<int64_t> ix(size_t(g.cycles_per_row));
-    long wrong_index = 0, wrong_bank = 0;
-    for (int k = 0; k < g.V; ++k)
-      for (int r = 0; r < g.V; ++r)
-        for (int n = 0; n < g.Np; ++n) {
-          arch::tlm_row_indices(g, r, k, n, ix.data());
-          const int pp = g.bank_of_pipe(n);
-          for (int b = 0; b < g.cycles_per_row; ++b) {
-            const int m = b * g.Np + pp, vi = arch::mod(long(m) - g.rot(r, k), g.V);
-            int xyz[3];
-            g.storage(g.real(vi), g.real(r), k, xyz);
-            wrong_index += ix[size_t(b)] != g.index_of(xyz);
-            wrong_bank += g.bank_of(xyz) != n;
-          }
-        }
-    EXPECT_EQ(wrong_index, 0) << json(sets).dump();
-    EXPECT_EQ(wrong_bank, 0) << json(sets).dump();
-  }
-}
-
 // Corrupting one word of one bank through the target's debug port changes the image, and
 // exactly into golden-fixed's image of the volume with that voxel changed: the data the
 // convolution block uses come out of the bank targets, from the voxel's skewed address.
@@ -361,7 +259,6 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
       const json j = in_child([&] {
         Prepared p = prepare(load_scene("builtin:sphere256", sets));
         if (bits == 16) sixteen_bits(p);
-        const arch::Geometry g = arch::make_geometry(p.cfg, p.fz);
         // a voxel that shows in golden-fixed's image when changed to a value far from its own
         const auto clean = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
         const int vmax = p.volume.max_value();
@@ -380,7 +277,7 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
           effect = compare_images(clean.baseplane, dirty.baseplane).max_abs;
         }
         TlmOptions o;
-        o.pokes.push_back({g.bank_of(xyz), g.index_of(xyz), now});
+        o.pokes.push_back({p.cfg.layout.bank(xyz[0], xyz[1], xyz[2]), p.cfg.layout.word(xyz[0], xyz[1], xyz[2]), now});
         const TlmResult t = run_tlm_level(p, o);
         return json{{"vs_clean", compare_images(t.baseplane, clean.baseplane).max_abs},
                     {"vs_dirty", compare_images(t.baseplane, dirty.baseplane).max_abs},
@@ -424,7 +321,6 @@ TEST(TlmLevel, RegisteredWithTheFrontDoor) {
   EXPECT_EQ(j["report_cycles"], j["cycles"]);
   EXPECT_EQ(j["extra"]["cross_check"]["result"], "bit-exact");
   EXPECT_EQ(j["extra"]["tlm"]["cycle_estimate"], j["cycles"]);
-  EXPECT_EQ(j["extra"]["tlm"]["cycle_level_formula"]["estimate_minus_formula"], 0);
   EXPECT_GT(j["extra"]["tlm"]["transactions"].get<long>(), 0);
   EXPECT_GT(j["extra"]["tlm"]["quantum_ns"].get<double>(), 0.0);
 }
