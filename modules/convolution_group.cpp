@@ -18,15 +18,20 @@ ConvolutionGroup::ConvolutionGroup(const std::string& name, Axis axis, int pipe,
   const char* dname = axis == kI ? ".no_delay" : axis == kJ ? ".j_delay" : ".k_delay";
   const long cap = axis == kI ? 0 : axis == kJ ? params.j_delay_capacity : params.k_delay_capacity;
   for (int s = 0; s + 1 < M; ++s) pdelay_.emplace_back(name + ".stage" + std::to_string(s) + dname, cap);
-  P_.assign(size_t(M), Element{});
-  for (int s = 0; s < M; ++s) {
-    int64_t w = 1;
-    for (int x = 0; x < s; ++x) w *= table.base;
-    table_weight_.push_back(w);
+  st_ = stages_.data();
+  pd_ = pdelay_.data();
+  if (table.on) {
+    // Tables 1 and 2: stage s weighs its tap by base^s, at every phase
+    const size_t phases = size_t(1) << params.fmt.phase_bits;
+    table_rom_.assign(phases * size_t(M), 0);
+    for (size_t ph = 0; ph < phases; ++ph)
+      for (int s = 0; s < M; ++s) {
+        int64_t w = 1;
+        for (int x = 0; x < s; ++x) w *= table.base;
+        table_rom_[ph * size_t(M) + size_t(s)] = int32_t(w);
+      }
   }
-  tap_l_.assign(size_t(M), 0);
-  tap_.assign(size_t(M), &own_tap_);
-  path_.assign(size_t(M), TapPath::direct);
+  for (int s = 0; s < M; ++s) tap_[s] = &own_tap_;
   step_ = step_fn(axis, M);
 }
 
@@ -36,7 +41,12 @@ bool ConvolutionGroup::start_frame() {
   for (int s = 0; s < M_; ++s) tap_l_[size_t(s)] = d_ > 0 || axis_ == kK ? s : M_ - 1 - s;
   n_axis_ = int(regs_.get(axis_ == kI ? N_I : axis_ == kJ ? N_J : N_K));
   k_phase_ = int(regs_.get(K_PHASE));
+  below_ = params_.below;
   out_ = stage_format(axis_, params_, f);
+  // the weights: the weight generator's ROM or table; in table mode base^s, no masks, no rounding
+  rom_ = table_.on ? table_rom_.data() : gen_.rom();
+  mask_n_ = table_.on ? (1 << 30) : n_axis_;
+  round_ = !table_.on;
   // the folding delay: A registers of 1 cycle (2 or 0 with the folding faults)
   const long per = f == FAULT_FOLDING_LONG ? 2 : f == FAULT_FOLDING_SHORT ? 0 : 1;
   bool ok = own_fold_.set_length(per * params_.folds);
@@ -49,6 +59,7 @@ bool ConvolutionGroup::start_frame() {
   if (axis_ == kK) period += f == FAULT_K_DELAY_LONG ? 1 : f == FAULT_K_DELAY_SHORT ? -1 : 0;
   for (auto& dl : pdelay_) ok &= dl.set_length(period);
   for (auto& e : P_) e = Element{};
+  for (auto& t : tap_) t = &own_tap_;
   own_d_ = chain0_ = Element{};
   own_tap_ = last_pos_ = chain_in_prev_last_ = Tap{};
   return ok;
@@ -84,13 +95,11 @@ inline void ConvolutionGroup::start_chain(const Element& own, Element* out) cons
 
 template <int AX>
 inline int64_t ConvolutionGroup::weight(const Element& c, int s) const {
-  if (table_.on) return table_weight_[size_t(s)];
   const int slot = AX == kI ? c.si : AX == kJ ? c.sj : c.k;
-  const int l = tap_l_[size_t(s)];
-  const unsigned pos = unsigned(slot + l - params_.below);
-  if (pos >= unsigned(n_axis_)) return 0;  // taps outside the volume read 0
+  const int l = tap_l_[s];
+  if (unsigned(slot + l - below_) >= unsigned(mask_n_)) return 0;  // taps outside the volume read 0
   const int phase = AX == kI ? c.pi : AX == kJ ? c.pj : k_phase_;
-  return gen_.weights(phase, c.k)[l];
+  return (rom_ ? rom_ + size_t(phase) * size_t(M_) : gen_.weights(phase, c.k))[l];
 }
 
 // The slot tags of the earlier groups: from the tap in the slot's own slice.
@@ -116,18 +125,18 @@ void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* p
   chain_in_prev_last_ = chain_in[M - 1];
   const Tap* lat = chain_in - 1;      // L_s = lat[s]
   own_fold_.step(own, &own_d_);       // own(t - A): W0-D
-  Element* P = P_.data();
+  Element* P = P_;
   // Stages M-1 .. 1, in place: stage s takes stage s - 1's register of the last cycle through the
   // group's delay (none for i, the j-delay, the k-delay).
   for (int s = M - 1; s >= 1; --s) {
     Element& c = P[s];
-    pdelay_[size_t(s - 1)].step(P[s - 1], &c);
+    pd_[s - 1].step(P[s - 1], &c);
     TapPath path;
-    const Tap& t = stages_[size_t(s)].tap(lat[s], c.m, &path);
+    const Tap& t = st_[s].tap(lat[s], c.m, &path);
     if (AX == kJ ? s == c.ts : AX == kK && s == tag_stage) take_tags<AX>(&c, t);
     c.v += weight<AX>(c, s) * t.v;
-    tap_[size_t(s)] = &t;
-    path_[size_t(s)] = path;
+    tap_[s] = &t;
+    path_[s] = path;
   }
   // Stage 0 starts the chain of the own element's slot.
   {
@@ -141,7 +150,7 @@ void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* p
   }
   // The last stage rounds the group's sum and fits it to the stage register (or the voxel range).
   Element& last = P[M - 1];
-  if (!table_.on) last.v = out_.out(last.v);
+  if (round_) last.v = out_.out(last.v);
   // Publish for the left neighbour: own, L_1 .. L_{M-1}.
   publish[0] = Tap(own);
   for (int s = 1; s < M; ++s) publish[s] = lat[s];

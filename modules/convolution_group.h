@@ -37,7 +37,7 @@ class ConvolutionGroup {
   // group's own register.
   const Element& step(const Element& own, const Tap* chain_in, Tap* publish) {
     (this->*step_)(own, chain_in, publish);
-    return P_[P_.size() - 1];
+    return P_[M_ - 1];
   }
   using StepFn = void (ConvolutionGroup::*)(const Element&, const Tap*, Tap*);
   template <int AX, int M>
@@ -45,14 +45,14 @@ class ConvolutionGroup {
 
   // Registers by the paper's names, for Tables 1 and 2 and the waves.
   const Element& own_delayed() const { return own_d_; }           // W0-D
-  const Element& partial(int s) const { return P_[size_t(s)]; }  // W{s}-c (the last one rounded)
-  const Tap& tap(int s) const { return *tap_[size_t(s)]; }       // the operand of stage s (W{s-1}-a,b)
+  const Element& partial(int s) const { return P_[s]; }          // W{s}-c (the last one rounded)
+  const Tap& tap(int s) const { return *tap_[s]; }               // the operand of stage s (W{s-1}-a,b)
   // The chain entering stage 0 this cycle (its resampling position: W0-A) and the sheared
   // position after the last stage (W{M-1}-b: the position chain runs one hop past the taps).
   const Element& chain0() const { return chain0_; }
   const Tap& last_position() const { return last_pos_; }
-  TapPath tap_path(int s) const { return path_[size_t(s)]; }
-  const Element& output() const { return P_[P_.size() - 1]; }
+  TapPath tap_path(int s) const { return path_[s]; }
+  const Element& output() const { return P_[M_ - 1]; }
   const DelayLine& folding_delay() const { return own_fold_; }        // on the own element
   const DelayLine& stage_delay(int s) const { return pdelay_[size_t(s)]; }  // after stage s
   const ConvolutionStage& stage(int s) const { return stages_[size_t(s)]; }
@@ -78,18 +78,22 @@ class ConvolutionGroup {
   DelayLine own_fold_;                     // A folding delays on the own element
   std::vector<ConvolutionStage> stages_;   // index s = 1 .. M-1 used
   std::vector<DelayLine> pdelay_;          // j-/k-delay after stage s (s = 0 .. M-2)
-  std::vector<Element> P_;                 // the stage registers W{s}-c
-  std::vector<int64_t> table_weight_;      // table mode: base^s
+  ConvolutionStage* st_ = nullptr;         // stages_.data()
+  DelayLine* pd_ = nullptr;                // pdelay_.data()
+  Element P_[kMaxTaps];                    // the stage registers W{s}-c
+  std::vector<int32_t> table_rom_;         // table mode: base^s at every phase
   StepFn step_ = nullptr;
   // the frame's
-  std::vector<int> tap_l_;                 // real tap index of stage s
-  int n_axis_ = 0, k_phase_ = 0, d_ = 1;
+  int tap_l_[kMaxTaps] = {};               // real tap index of stage s
+  int n_axis_ = 0, mask_n_ = 0, k_phase_ = 0, d_ = 1, below_ = 0;
+  const int32_t* rom_ = nullptr;           // the weight generator's ROM, or null for its table
   StageFormat out_;
+  bool round_ = true;                      // (not in table mode)
   // this cycle's
   Element own_d_;                          // W0-D
   Tap own_tap_;                            // W0-D as a tap (stage 0's operand)
-  std::vector<const Tap*> tap_;            // the operands (valid until the next step)
-  std::vector<TapPath> path_;
+  const Tap* tap_[kMaxTaps] = {};          // the operands (valid until the next step)
+  TapPath path_[kMaxTaps] = {};
   Element chain0_;
   Tap last_pos_, chain_in_prev_last_;
 };

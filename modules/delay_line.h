@@ -4,6 +4,7 @@
 // its output what entered n cycles before (n = 0: a wire). One spare word beyond the capacity
 // lets the fault injection lengthen a full line by one cycle.
 #pragma once
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,12 @@ template <class T>
 class DelayLineT {
  public:
   DelayLineT() = default;
-  DelayLineT(std::string name, long capacity) : name_(std::move(name)), cap_(capacity), buf_(size_t(capacity) + 1) {}
+  DelayLineT(std::string name, long capacity) : name_(std::move(name)), cap_(capacity) {
+    size_t n = 1;
+    while (n < size_t(capacity) + 2) n <<= 1;  // the capacity, the fault's spare word, and the wire
+    buf_.assign(n, T{});
+    mask_ = n - 1;
+  }
   const std::string& name() const { return name_; }
   long capacity() const { return cap_; }
   long length() const { return long(n_); }
@@ -24,27 +30,22 @@ class DelayLineT {
     if (n < 0 || n > cap_ + 1) return false;
     n_ = size_t(n);
     pos_ = 0;
-    for (size_t i = 0; i < n_; ++i) buf_[i] = T{};
+    std::fill(buf_.begin(), buf_.end(), T{});
     return true;
   }
-  // One clock: *out = the element that entered length() cycles ago; the line takes `in`
-  // (in and out are distinct registers).
+  // One clock: the line takes `in` and *out is the element that entered length() cycles ago (in
+  // and out are distinct registers; length 0 is a wire).
   void step(const T& in, T* out) {
-    if (n_ == 0) {
-      *out = in;
-    } else {
-      T& cell = buf_[pos_];
-      *out = cell;
-      cell = in;
-      if (++pos_ == n_) pos_ = 0;
-    }
+    buf_[pos_ & mask_] = in;
+    *out = buf_[(pos_ - n_) & mask_];
+    ++pos_;
   }
 
  private:
   std::string name_;
   long cap_ = 0;
-  std::vector<T> buf_;
-  size_t n_ = 0, pos_ = 0;
+  std::vector<T> buf_;  // a ring of a power of two words: written at pos, read length() behind it
+  size_t mask_ = 0, n_ = 0, pos_ = 0;
 };
 
 // The stage delays (j-, k-delay) and the folding delay on the own element carry chains; the

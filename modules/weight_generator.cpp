@@ -50,11 +50,12 @@ void WeightGenerator::box(int M, int W, bool truncate, int32_t* w) {
 
 WeightGenerator::WeightGenerator(const CoreParams& p, const RegisterFile& regs) : regs_(regs), M_(p.M) {
   const int P = p.fmt.phase_bits, W = p.fmt.weight_frac_bits, phases = 1 << P;
-  box_.assign(size_t(2 * M_), 0);
-  box(M_, W, false, &box_[0]);
-  box(M_, W, true, &box_[size_t(M_)]);
+  rom_stride_ = size_t(phases) * size_t(M_);
+  // the box: the same weights for every phase
+  box_.assign(2 * rom_stride_, 0);
+  for (int t = 0; t < 2; ++t)
+    for (int ph = 0; ph < phases; ++ph) box(M_, W, t == 1, &box_[size_t(t) * rom_stride_ + size_t(ph) * M_]);
   if (M_ <= 3) {
-    rom_stride_ = size_t(phases) * size_t(M_);
     rom_.assign(2 * rom_stride_, 0);
     for (int t = 0; t < 2; ++t)
       for (int ph = 0; ph < phases; ++ph) lagrange(M_, ph, P, W, t == 1, &rom_[size_t(t) * rom_stride_ + size_t(ph) * M_]);
@@ -68,6 +69,8 @@ bool WeightGenerator::start_frame(bool has_table) {
   if (mode == WEIGHT_TABLE && !has_table) return false;
   if (mode < WEIGHT_LAGRANGE || mode > WEIGHT_TABLE) return false;
   mode_ = WeightMode(mode);
+  const size_t t = truncate_ ? rom_stride_ : 0;
+  rom_now_ = mode_ == WEIGHT_LAGRANGE ? &rom_[t] : mode_ == WEIGHT_BOX ? &box_[t] : nullptr;
   return true;
 }
 

@@ -27,12 +27,11 @@ class WeightGenerator {
   // The M weights (real tap order) of a chain with phase `phase` on slice k (k only matters for the
   // weight table). The pointer holds until the next frame's registers are written.
   const int32_t* weights(int phase, int k) const {
-    switch (mode_) {
-      case WEIGHT_TABLE: return regs_.weights(regs_.clamp_slice(k), phase);
-      case WEIGHT_BOX: return &box_[truncate_ ? size_t(M_) : 0];
-      default: return &rom_[(truncate_ ? rom_stride_ : 0) + size_t(phase) * size_t(M_)];
-    }
+    return rom_now_ ? rom_now_ + size_t(phase) * size_t(M_) : regs_.weights(regs_.clamp_slice(k), phase);
   }
+  // This frame's ROM (phase-major, M weights a phase), or null when the weights come from the
+  // register file's table.
+  const int32_t* rom() const { return rom_now_; }
   // Reads WEIGHT_MODE and FAULT (once a frame, at frame start); false when WEIGHT_MODE asks for
   // what this core was not built with (Lagrange beyond M = 3, a table without one).
   bool start_frame(bool has_table);
@@ -47,6 +46,7 @@ class WeightGenerator {
   bool truncate_ = false;  // the weights-truncated fault
   std::vector<int32_t> rom_, box_;  // [rounded, truncated] x phase x tap
   size_t rom_stride_ = 0;
+  const int32_t* rom_now_ = nullptr;
 };
 
 }  // namespace ppconv::hw
