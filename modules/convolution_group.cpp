@@ -45,7 +45,7 @@ bool ConvolutionGroup::start_frame() {
   out_ = stage_format(axis_, params_, f);
   // the weights: the weight generator's ROM or table; in table mode base^s, no masks, no rounding
   rom_ = table_.on ? table_rom_.data() : gen_.rom();
-  mask_n_ = table_.on ? (1 << 30) : n_axis_;
+  masks_ = !table_.on;
   round_ = !table_.on;
   // the folding delay: A registers of 1 cycle (2 or 0 with the folding faults)
   const long per = f == FAULT_FOLDING_LONG ? 2 : f == FAULT_FOLDING_SHORT ? 0 : 1;
@@ -97,7 +97,7 @@ template <int AX>
 inline int64_t ConvolutionGroup::weight(const Element& c, int s) const {
   const int slot = AX == kI ? c.si : AX == kJ ? c.sj : c.k;
   const int l = tap_l_[s];
-  if (unsigned(slot + l - below_) >= unsigned(mask_n_)) return 0;  // taps outside the volume read 0
+  if (unsigned(slot + l - below_) >= unsigned(n_axis_) && masks_) return 0;  // taps outside the volume read 0
   const int phase = AX == kI ? c.pi : AX == kJ ? c.pj : k_phase_;
   return (rom_ ? rom_ + size_t(phase) * size_t(M_) : gen_.weights(phase, c.k))[l];
 }
@@ -121,8 +121,11 @@ template <int AX, int M>
 void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* publish) {
   const int tag_stage = params_.below;  // the k-group's: the centre tap (slice sk)
   // Lateral registers: L_s = what the right neighbour published last cycle (its L_{s-1}).
-  last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
-  chain_in_prev_last_ = chain_in[M - 1];
+  const bool observe = table_.observe;  // the registers kept only for the tables and the waves
+  if (observe) {
+    last_pos_ = chain_in_prev_last_;  // L_M of the last cycle: the position one hop past stage M-1
+    chain_in_prev_last_ = chain_in[M - 1];
+  }
   const Tap* lat = chain_in - 1;      // L_s = lat[s]
   own_fold_.step(own, &own_d_);       // own(t - A): W0-D
   Element* P = P_;
@@ -130,23 +133,29 @@ void ConvolutionGroup::step_axis(const Element& own, const Tap* chain_in, Tap* p
   // group's delay (none for i, the j-delay, the k-delay).
   for (int s = M - 1; s >= 1; --s) {
     Element& c = P[s];
-    pd_[s - 1].step(P[s - 1], &c);
+    if constexpr (AX == kI) c = P[s - 1];  // the i-group has no delay between stages
+    else pd_[s - 1].step(P[s - 1], &c);
     TapPath path;
     const Tap& t = st_[s].tap(lat[s], c.m, &path);
     if (AX == kJ ? s == c.ts : AX == kK && s == tag_stage) take_tags<AX>(&c, t);
     c.v += weight<AX>(c, s) * t.v;
-    tap_[s] = &t;
-    path_[s] = path;
+    if (observe) {
+      tap_[s] = &t;
+      path_[s] = path;
+    }
   }
   // Stage 0 starts the chain of the own element's slot.
   {
     Element& c = P[0];
     start_chain<AX>(own_d_, &c);
-    chain0_ = c;
     c.v = weight<AX>(c, 0) * own_d_.v;
-    own_tap_ = Tap(own_d_);
-    tap_[0] = &own_tap_;
-    path_[0] = TapPath::direct;
+    if (observe) {
+      chain0_ = c;
+      chain0_.v = 0;
+      own_tap_ = Tap(own_d_);
+      tap_[0] = &own_tap_;
+      path_[0] = TapPath::direct;
+    }
   }
   // The last stage rounds the group's sum and fits it to the stage register (or the voxel range).
   Element& last = P[M - 1];

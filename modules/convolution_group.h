@@ -22,6 +22,9 @@ namespace ppconv::hw {
 struct TableMode {
   bool on = false;
   int64_t base = 128;
+  // Keep the registers only the tables and the waves read (the chain entering stage 0, the taps'
+  // references and paths, the position past the last stage); they change no output bit.
+  bool observe = false;
 };
 
 class ConvolutionGroup {
@@ -85,7 +88,8 @@ class ConvolutionGroup {
   StepFn step_ = nullptr;
   // the frame's
   int tap_l_[kMaxTaps] = {};               // real tap index of stage s
-  int n_axis_ = 0, mask_n_ = 0, k_phase_ = 0, d_ = 1, below_ = 0;
+  int n_axis_ = 0, k_phase_ = 0, d_ = 1, below_ = 0;
+  bool masks_ = true;                      // taps outside the volume read 0 (not in table mode)
   const int32_t* rom_ = nullptr;           // the weight generator's ROM, or null for its table
   StageFormat out_;
   bool round_ = true;                      // (not in table mode)

@@ -20,8 +20,13 @@ class ConvolutionStage {
   // Stage s of a group: A folding delays are built per tap, and a left-folding delay of
   // `left_capacity`.
   ConvolutionStage(const std::string& name, int s, int A, long left_capacity)
-      : s_(s), A_(A), fold_(size_t(A) + 1), left_(name + ".left_folding_delay", left_capacity),
-        left_fold_(size_t(A > 0 ? A : 1)), nfold_(fold_.size()), nleft_(left_fold_.size()) {}
+      : s_(s), A_(A), left_(name + ".left_folding_delay", left_capacity) {
+    size_t n = 1;
+    while (n < size_t(A) + 1) n <<= 1;
+    fold_.assign(n, Tap{});
+    left_fold_.assign(n, Tap{});
+    fmask_ = lmask_ = n - 1;
+  }
   // Programs the frame: the pipeline's position p in the stream's row (of N_p: the tap crosses
   // f = (p + s) / N_p folds), the row's length EXT_I (where the wrap lies), the left-folding
   // delay's length and whether the selectors are swapped (a fault). False if the length does not fit.
@@ -33,49 +38,42 @@ class ConvolutionStage {
     swap_ = swap;
     for (auto& e : fold_) e = Tap{};
     for (auto& e : left_fold_) e = Tap{};
-    head_ = lhead_ = 0;
+    pos_ = 0;
     return left_.set_length(left_length);
   }
   // One clock: takes this cycle's lateral input L_s and returns the tap aligned for the chain
   // whose own element has skew index m (the selector); `path` reports the choice. The reference
   // holds until the next clock.
   const Tap& tap(const Tap& lateral, int m, TapPath* path) {
-    // histories (rings): fold(x) = L_s(t - x), left(x) = L_s(t - ROW_CYCLES - x)
-    head_ = head_ == 0 ? nfold_ - 1 : head_ - 1;
-    fold_[head_] = lateral;
-    lhead_ = lhead_ == 0 ? nleft_ - 1 : lhead_ - 1;
-    left_.step(lateral, &left_fold_[lhead_]);
+    // histories (power-of-two rings from pos_): fold(x) = L_s(t - x), after the left-folding
+    // delay left(x) = L_s(t - ROW_CYCLES - x)
+    ++pos_;
+    fold_[pos_ & fmask_] = lateral;
+    Tap& l = left_fold_[pos_ & lmask_];
+    left_.step(lateral, &l);
     bool wrapped = m >= wrap_;  // m + s >= EXT_I: the tap crosses the row's wrap
     if (swap_ && (wrapped || folded_)) wrapped = !wrapped;
     if (wrapped) {
       *path = TapPath::left_folded;
-      size_t at = lhead_ + x_;
-      if (at >= nleft_) at -= nleft_;
-      return left_fold_[at];
+      return left_fold_[(pos_ - x_) & lmask_];
     }
     *path = folded_ ? TapPath::folded : TapPath::direct;
-    return fold(int(x_));
+    return fold_[(pos_ - x_) & fmask_];
   }
   const TapDelayLine& left_folding_delay() const { return left_; }
   // The folding delay registers: fold(x) is L_s delayed by x (x = 0 .. A), one cycle apart.
-  const Tap& fold(int x) const {
-    size_t at = head_ + size_t(x);
-    if (at >= nfold_) at -= nfold_;
-    return fold_[at];
-  }
+  const Tap& fold(int x) const { return fold_[(pos_ - size_t(x)) & fmask_]; }
   int index() const { return s_; }
-  int folding_registers() const { return int(nfold_) - 1 + int(nleft_) - 1; }
 
  private:
   int s_, A_, wrap_ = 1 << 30;
   size_t x_ = 0;         // A - f: the folding delays the aligned copy has passed
   bool folded_ = false;  // f > 0
   bool swap_ = false;
-  std::vector<Tap> fold_;           // the folding delays, 1 cycle each (a ring from head_)
+  std::vector<Tap> fold_;           // the folding delays, 1 cycle each: L_s(t - x) at pos - x
   TapDelayLine left_;               // the left-folding delay, ROW_CYCLES
-  std::vector<Tap> left_fold_;      // after it, up to A - 1 folding delays (a ring from lhead_)
-  size_t nfold_, nleft_;            // their lengths
-  size_t head_ = 0, lhead_ = 0;
+  std::vector<Tap> left_fold_;      // after it, the folding delays of the left-folded path
+  size_t fmask_ = 0, lmask_ = 0, pos_ = 0;
 };
 
 }  // namespace ppconv::hw

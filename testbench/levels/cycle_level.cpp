@@ -143,6 +143,8 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   CoreOptions copt;
   copt.side_band = opt.side_band;
   copt.table = opt.table;
+  // the registers only the tables and the waves read, when something reads them
+  copt.table.observe = opt.table.observe || !opt.waves.path.empty() || bool(opt.on_elaborate);
   System sys("top", params, size_t(p0.cfg.layout.bank_words()), base_words, copt);
   sys.clk_i(clk);
   {
