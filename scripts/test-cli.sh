@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end tests of the real ppconv binary (CTest `cli_bad_input`).
-#   SPEC section 10: every bad input exits 2 with exactly one line on stderr that names the
+#   README "Bad input": every bad input exits 2 with exactly one line on stderr that names the
 #   file and the field, and leaves no output file (not even a hidden temporary) behind.
-#   SPEC section 7: render writes its four outputs and a complete report.json; compare,
+#   README "The command line": render writes its four outputs and a complete report.json; compare,
 #   scenes and --help behave as documented.
 # Usage: scripts/test-cli.sh PATH-TO-PPCONV
 # Prints one line per check (ok / FAIL) and ends with "N passed, M failed".
@@ -210,7 +210,7 @@ for v in good truncated badheader short; do
   printf '[volume]\nsource = "den"\npath = "%s.den"\n[view]\nimage = [16, 16]\n' "$v" >"den/$v.toml"
 done
 
-# ---------------------------------------------------------------- bad input (SPEC section 10)
+# ---------------------------------------------------------------- bad input (README "Bad input")
 expect_bad "malformed TOML" "$T/o-syntax" syntax.toml "line 1" -- render syntax.toml --out "$T/o-syntax"
 expect_bad "raw size does not match dims" "$T/o-rawshort" rawscene/short.toml volume.dims short.raw -- \
   render rawscene/short.toml --out "$T/o-rawshort"
@@ -264,7 +264,7 @@ check "raw volume by a path relative to the scene renders" test "$rc" -eq 0
 run render den/good.toml --out "$T/o-dengood" --quiet
 check "a valid .den volume renders" test "$rc" -eq 0
 
-# render builtin:fig11a: the four outputs and a complete report (SPEC section 7).
+# render builtin:fig11a: the four outputs and a complete report (README "The command line").
 F="$T/fig11a"
 run render builtin:fig11a --out "$F"
 check "render builtin:fig11a exits 0" test "$rc" -eq 0
@@ -311,7 +311,7 @@ check "render --level golden-fixed exits 0" test "$rc" -eq 0
 json_checks "$X/report.json" "golden-fixed report says its level | j['level'] == 'golden-fixed'
 golden-fixed report has an error against golden-float | isinstance(j['error_vs_golden_float']['rmse'], (int, float)) and j['error_vs_golden_float']['rmse'] >= 0"
 
-# compare (SPEC section 7)
+# compare (README "The command line")
 run compare "$F/final.exr" "$F/final.exr"
 check "compare A A exits 0" test "$rc" -eq 0
 check "compare A A prints rmse 0" grep -qE '^rmse +0$' "$T/out.txt"

@@ -4,7 +4,7 @@ the JSON files are the golden files the tests compare with; they change only by 
 
 Usage: scripts/transcribe-tables.py [PAPER.md]   (default: ../shared/paper/ogata2000-*.md)
 
-Corrections, both from SPEC section 8:
+Corrections, both from the paper's results:
  - Table 1, time 5, W0-D: the copy prints v001 v101 v201 v301, which contradicts equation 12
    ((0 + 0 + 1) mod 4 puts v001 in bank 1); the row follows equation 12: v301 v001 v101 v201.
  - Table 2: "i" in the copy is a garbled 1 (resampling positions "i00" = 100); the sheared

@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   double tm = 8.0;
   bool table_json = false;
   table->add_option("N", table_n, "table number: 1, 2, 3 or 4")->required()->check(CLI::Range(1, 4));
-  table->add_flag("--json", table_json, "print JSON (SPEC section 7 shapes)");
+  table->add_flag("--json", table_json, "print JSON (the shapes README \"The command line\" gives)");
   table->add_option("--V", tV, "Table 3: measure one configuration (with --Np)");
   table->add_option("--Np", tNp, "Table 3: measure one configuration (with --V)");
   table->add_option("--memory-cycle-ns", tm, "Table 4: T_m")->capture_default_str();

@@ -16,7 +16,7 @@
 namespace ppconv {
 namespace {
 
-// The public keys (SPEC section 6) and ppconv's additions; anything else is an error, so
+// The public keys (README "Scene keys") and ppconv's additions; anything else is an error, so
 // that a misspelt key does not silently fall back to a default.
 const std::map<std::string, std::set<std::string>>& known_keys() {
   static const std::map<std::string, std::set<std::string>> k = {

@@ -1,4 +1,4 @@
-// ppconv — scenes (SPEC section 6): the TOML keys, their defaults, loading and --set overrides.
+// ppconv — scenes (README "Scene keys"): the TOML keys, their defaults, loading and --set overrides.
 #pragma once
 #include <array>
 #include <string>

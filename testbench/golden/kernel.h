@@ -1,4 +1,4 @@
-// ppconv — the resampling kernels (SPEC section 2.3) and the weight generator.
+// ppconv — the resampling kernels (ARCHITECTURE.md §1) and the weight generator.
 #pragma once
 #include <string>
 #include <vector>

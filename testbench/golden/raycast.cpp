@@ -1,4 +1,4 @@
-// The sample-order ray caster (SPEC 2.5), the image reference.
+// The sample-order ray caster (ARCHITECTURE.md §1), the image reference.
 #include <algorithm>
 #include <cmath>
 #include <thread>

@@ -1,7 +1,7 @@
-// ppconv — the golden shear-warp renderers (SPEC sections 2.2-2.4) and the image reference.
+// ppconv — the golden shear-warp renderers (ARCHITECTURE.md §1) and the image reference.
 //
 // golden-float is the exact reference: for each base-plane ray and slice it forms the sample
-// at the ray's own position in each of the M slices of the k-pass (ray-consistent, SPEC 2.3),
+// at the ray's own position in each of the M slices of the k-pass (ray-consistent, ARCHITECTURE.md §1),
 // in float. golden-fixed is what the hardware computes (format.h), slot by slot: the k-pass
 // combines the values of one voxel slot across slices, as the systolic k-delay does; for the
 // interpolating kernels (one-hot k-weights) the two coincide up to quantisation.
@@ -41,7 +41,7 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
 // The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
 Image warp_to_final(const Image& base, const Factorization& fz, int width, int height);
 
-// Sample-order ray caster (SPEC 2.5): one ray per final pixel (or s x s supersampled), samples
+// Sample-order ray caster (ARCHITECTURE.md §1): one ray per final pixel (or s x s supersampled), samples
 // on the planes of the principal axis (the slices' spacing), trilinear interpolation,
 // post-classification; opts.raycast_mipmap selects a mip level by the ray footprint.
 Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction& tf, const RenderOptions& opts,

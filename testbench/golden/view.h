@@ -1,4 +1,4 @@
-// ppconv — the view and its shear-warp factorisation (SPEC sections 2.1, 2.2).
+// ppconv — the view and its shear-warp factorisation (ARCHITECTURE.md §1, 2.2).
 //
 // Conventions (also in the README):
 //  - object space: voxel (x, y, z) centred at integer coordinates, centre c = (dims - 1)/2;

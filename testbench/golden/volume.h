@@ -29,7 +29,7 @@ Volume load_raw(const std::string& path, std::array<int, 3> dims, int bits,
                 const std::string& scene_file);
 Volume load_den(const std::string& path, const std::string& scene_file);
 
-// Built-in phantoms (SPEC section 2, issue 2), all 8-bit:
+// Built-in phantoms (ARCHITECTURE.md §1, issue 2), all 8-bit:
 //  cube:    an opaque cube filling the volume but a one-voxel empty border;
 //  checker: 3D checkerboard of 255/0 cells; `period` voxels per full cycle (cell = period/2);
 //  sphere:  a ball of radius 0.45 size with density ramping from 255 at the centre to 0 at

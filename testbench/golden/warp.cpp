@@ -1,4 +1,4 @@
-// The 2D warp of the base-plane image to the final image (SPEC 2.2): inverse mapping of each
+// The 2D warp of the base-plane image to the final image (ARCHITECTURE.md §1): inverse mapping of each
 // final pixel centre through the affine (parallel) or projective (perspective) warp, bilinear
 // interpolation of the premultiplied base-plane image, zero outside it.
 #include "golden/shearwarp.h"

@@ -1,4 +1,4 @@
-// ppconv — the paper's tables, reproduced from simulation (SPEC section 8):
+// ppconv — the paper's tables, reproduced from simulation (the paper's results):
 //  Table 1: the i-direction data flow (W0-D, W0-c, W1-c, W2-c at times 1-5), V = N_p = 4, M = 3,
 //           read from the cycle level's registers with identifier voxels and stage weights
 //           1, B, B^2 so that a partial sum decodes to the voxels it holds;

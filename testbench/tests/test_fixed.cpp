@@ -1,4 +1,4 @@
-// golden-fixed against the exact sample (SPEC section 5): for each format tested, every enabled
+// golden-fixed against the exact sample (ARCHITECTURE.md §8): for each format tested, every enabled
 // sample stays within the bound derived from that format; the DDA keeps its accumulated error
 // below one weight step for V up to 1024.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Kernels (SPEC 2.3): the weights sum to 1, Lagrange reproduces polynomials, nearest picks the
+// Kernels (ARCHITECTURE.md §1): the weights sum to 1, Lagrange reproduces polynomials, nearest picks the
 // nearest voxel, the fixed-point weight generator is exact in its sum.
 #include <gtest/gtest.h>
 

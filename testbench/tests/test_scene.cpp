@@ -1,6 +1,6 @@
-// Scenes (SPEC section 6) and the elaborated configuration (PRACTICES 1): the documented
+// Scenes (README "Scene keys") and the elaborated configuration (PRACTICES 1): the documented
 // defaults, --set overrides of every value type, every bad input as an InputError naming the
-// file and the field (SPEC section 10), the built-in scenes, and V / N_p / M / Table 3 / DDA
+// file and the field (README "Bad input"), the built-in scenes, and V / N_p / M / Table 3 / DDA
 // bits as Config elaborates them.
 #include <gtest/gtest.h>
 
@@ -798,7 +798,7 @@ TEST(SceneBuiltins, BrainsmallLoadsTheVolPackMri) {
 }
 
 TEST(SceneBuiltins, Fig11MatchesThePaper) {
-  // SPEC section 8: (a) opaque 64^3 cube, perspective, lagrange2; (b)/(c) opaque 128^3
+  // the paper's results: (a) opaque 64^3 cube, perspective, lagrange2; (b)/(c) opaque 128^3
   // checkerboard, perspective, nearest vs 3x3x3 box; (d)/(e) 256^3 engine, perspective and
   // parallel, lagrange3; (f) the ray caster on the view of (d).
   const Scene a = load_scene("builtin:fig11a");

@@ -1,4 +1,4 @@
-// Factorisation (SPEC 2.1, 2.2): warp o shear o permutation equals the view matrix on the eight
+// Factorisation (ARCHITECTURE.md §1, 2.2): warp o shear o permutation equals the view matrix on the eight
 // corners, for views in all 48 axis/sign octants and on both sides of each 45 degree switch;
 // sigma(k) and the equation 2 footprint for perspective.
 #include <gtest/gtest.h>

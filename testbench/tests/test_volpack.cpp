@@ -5,7 +5,7 @@
 // What differs between the two renderers (see volpack/volpack_ref.cpp for how VolPack works):
 //  1. classification order: VolPack classifies voxels and interpolates premultiplied
 //     (alpha c, alpha) in the slice; golden-float by default interpolates the scalar and
-//     classifies the sample (post-classification, SPEC 2.4);
+//     classifies the sample (post-classification, ARCHITECTURE.md §1);
 //  2. opacity correction: VolPack corrects each voxel's alpha for the path length through a slice,
 //     1 - (1 - a)^L, L = sqrt(1 + s_i^2 + s_j^2); golden-float's default does not;
 //  3. VolPack truncates voxel alpha to 8 bits, floor(255 a)/255, before correcting it;
