@@ -6,7 +6,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 "$build/ppconv" render builtin:fig11a --level cycle --out "$here/out/waves" \
-  --waves "$here/out/waves/fig11a.fst" --waves-window 40000:40200 --waves-scope 'top.pipe[1],top.address_generator'
+  --waves "$here/out/waves/fig11a.fst" --waves-window 40000:40200 --waves-scope 'top.core.pipe[1],top.core.address_generator'
 # the committed copy: dump path relative to waves/, no absolute [savefile] line
 sed -e 's#^\[dumpfile\] .*#[dumpfile] "../out/waves/fig11a.fst"#' -e '/^\[savefile\]/d' \
   "$here/out/waves/fig11a.gtkw" > "$here/waves/fig11a.gtkw"

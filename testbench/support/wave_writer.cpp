@@ -674,7 +674,7 @@ void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
 
   std::string out;
   out += "[*]\n";
-  out += "[*] GTKWave save file written by ppconv (modules/wave_writer.cpp)\n";
+  out += "[*] GTKWave save file written by ppconv (testbench/support/wave_writer.cpp)\n";
   out += "[*]\n";
   out += "[dumpfile] \"" + rel.generic_string() + "\"\n";
   out += "[savefile] \"" + g.generic_string() + "\"\n";

@@ -1,4 +1,4 @@
-// WaveWriter (modules/wave_writer.h): FST and VCD dumps read back (FST through fstapi's reader,
+// WaveWriter (testbench/support/wave_writer.h): FST and VCD dumps read back (FST through fstapi's reader,
 // VCD parsed here), the window and the scope filter, a dump's size following the window and not
 // the run length, atomic writing, GTKWave save files; cross-checked with GTKWave's fst2vcd and
 // vcd2fst when they are installed.
