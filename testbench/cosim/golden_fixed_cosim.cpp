@@ -41,7 +41,7 @@ class GoldenFixedCosim : public Cosim {
     const size_t at = inside ? this->at(s.i, s.j, s.k) : 0;
     const int32_t want = inside ? s_[at] : kNone;
     const uint32_t want_uw = inside ? uw_[at] : 0;
-    const int lane = ((s.i % np_) + np_) % np_;
+    const int lane = s.i & (np_ - 1);  // (N_p is a power of two)
     if (s.lane != lane) {
       std::ostringstream os;
       os << "rendering pipeline " << s.lane << " sample (i,j,k)=(" << s.i << "," << s.j << "," << s.k << ") cycle " << cycle
@@ -135,12 +135,12 @@ class GoldenFixedCosim : public Cosim {
     bool empty() const { return n == 0; }
     bool push(const ObservedSample& s) {
       if (n == q.size()) return false;
-      q[(head + n++) % q.size()] = s;
+      q[(head + n++) & (q.size() - 1)] = s;
       return true;
     }
     ObservedSample pop() {
       const ObservedSample s = q[head];
-      head = (head + 1) % q.size();
+      head = (head + 1) & (q.size() - 1);
       --n;
       return s;
     }

@@ -4,7 +4,8 @@
 #   scene   scene files and the elaboration
 #   waves   wave dumps and GTKWave save files
 #   tlm     the tlm level
-#   cycle   the cycle level (tables, skewed memory, bit-exactness, mutations)
+#   blocks  the core's blocks on their own (address datapath, shear DDA, weight ROM, driver)
+#   cycle   the cycle level (tables, bit-exactness, timing, faults)
 #   cli     the command line, end to end (scripts/test-cli.sh)
 function(ppconv_test name label timeout)
   add_executable(${name} ${ARGN})
@@ -26,6 +27,7 @@ target_compile_definitions(ppconv_wave_tests PRIVATE
   PPCONV_FST2VCD="${PPCONV_FST2VCD}" PPCONV_VCD2FST="${PPCONV_VCD2FST}")
 ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
 ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
+ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
