@@ -16,12 +16,8 @@ template <class T>
 class DelayLineT {
  public:
   DelayLineT() = default;
-  DelayLineT(std::string name, long capacity) : name_(std::move(name)), cap_(capacity) {
-    size_t n = 1;
-    while (n < size_t(capacity) + 2) n <<= 1;  // the capacity, the fault's spare word, and the wire
-    buf_.assign(n, T{});
-    mask_ = n - 1;
-  }
+  DelayLineT(std::string name, long capacity)
+      : name_(std::move(name)), cap_(capacity), buf_(size_t(capacity) + 2, T{}) {}  // + the fault's spare word, + the wire
   const std::string& name() const { return name_; }
   long capacity() const { return cap_; }
   long length() const { return long(n_); }
@@ -30,22 +26,23 @@ class DelayLineT {
     if (n < 0 || n > cap_ + 1) return false;
     n_ = size_t(n);
     pos_ = 0;
-    std::fill(buf_.begin(), buf_.end(), T{});
+    std::fill(buf_.begin(), buf_.begin() + long(n_) + 1, T{});
     return true;
   }
   // One clock: the line takes `in` and *out is the element that entered length() cycles ago (in
-  // and out are distinct registers; length 0 is a wire).
+  // and out are distinct registers; length 0 is a wire). The ring holds length() + 1 words, so a
+  // line uses only the memory its programmed length needs.
   void step(const T& in, T* out) {
-    buf_[pos_ & mask_] = in;
-    *out = buf_[(pos_ - n_) & mask_];
-    ++pos_;
+    buf_[pos_] = in;
+    pos_ = pos_ == n_ ? 0 : pos_ + 1;  // the oldest word, written length() cycles ago
+    *out = buf_[pos_];
   }
 
  private:
   std::string name_;
   long cap_ = 0;
-  std::vector<T> buf_;  // a ring of a power of two words: written at pos, read length() behind it
-  size_t mask_ = 0, n_ = 0, pos_ = 0;
+  std::vector<T> buf_;  // a ring of length() + 1 words: written at pos, read length() behind it
+  size_t n_ = 0, pos_ = 0;
 };
 
 // The stage delays (j-, k-delay) and the folding delay on the own element carry chains; the

@@ -77,7 +77,7 @@ class GoldenFixedCosim : public Cosim {
     const uint32_t addr = uint32_t(s.w) * uint32_t(fz_.base_w) + uint32_t(s.u);
     ref_.composite(s.u, s.w, int(s.s));  // golden's compositing of the sample just checked
     const int64_t a = ref_.alpha_acc(s.u, s.w);
-    const auto& c = ref_.color_acc(s.u, s.w);
+    const auto c = ref_.color_acc(s.u, s.w);
     if (w.addr != addr || w.a != a || w.r != c[0] || w.g != c[1] || w.b != c[2]) {
       std::ostringstream os;
       os << "rendering pipeline " << w.lane << " base-plane write for the sample (i,j,k)=(" << s.i << "," << s.j << ","

@@ -33,40 +33,45 @@ inline std::vector<std::array<int64_t, 4>> fixed_lut(const Formats& fm, const Tr
 class FixedCompositor {
  public:
   FixedCompositor(const Formats& fm, const TransferFunction& tf, int base_w, int base_h)
-      : fm_(fm), w_(base_w), h_(base_h), acc_a_(size_t(base_w) * base_h, 0), acc_c_(size_t(base_w) * base_h, {0, 0, 0}) {
+      : fm_(fm), w_(base_w), h_(base_h), acc_(size_t(base_w) * base_h) {
     shift_ = fm.voxel_bits - fm.lut_index();
     lut_ = fixed_lut(fm, tf);
   }
   // Composites sample s (already clamped to the voxel range) behind what ray (u, w) holds.
   void composite(int u, int w, int s) {
     const auto& e = lut_[size_t(s >> shift_)];
-    const size_t p = size_t(w) * w_ + u;
+    Acc& acc = acc_[size_t(w) * w_ + u];
     const int L = fm_.lut_bits, CA = fm_.alpha_bits, CC = fm_.color_bits;
     const int64_t oneA = int64_t(1) << CA, oneC = int64_t(1) << CC;
-    const int64_t t = round_shift((oneA - acc_a_[p]) * e[3], L, fm_.rounding);
-    acc_a_[p] = std::min(acc_a_[p] + t, oneA);
+    const int64_t t = round_shift((oneA - acc.a) * e[3], L, fm_.rounding);
+    acc.a = int32_t(std::min(acc.a + t, oneA));
     for (int ch = 0; ch < 3; ++ch)
-      acc_c_[p][ch] = std::min(acc_c_[p][ch] + round_shift(t * e[ch], CA + L - CC, fm_.rounding), oneC);
+      acc.c[ch] = int32_t(std::min(acc.c[ch] + round_shift(t * e[ch], CA + L - CC, fm_.rounding), oneC));
   }
   Image image() const {
     Image img(w_, h_);
     for (size_t p = 0; p < img.px.size(); ++p) {
-      for (int ch = 0; ch < 3; ++ch) img.px[p][ch] = float(std::ldexp(double(acc_c_[p][ch]), -fm_.color_bits));
-      img.px[p][3] = float(std::ldexp(double(acc_a_[p]), -fm_.alpha_bits));
+      for (int ch = 0; ch < 3; ++ch) img.px[p][ch] = float(std::ldexp(double(acc_[p].c[ch]), -fm_.color_bits));
+      img.px[p][3] = float(std::ldexp(double(acc_[p].a), -fm_.alpha_bits));
     }
     return img;
   }
   int width() const { return w_; }
-  int64_t alpha_acc(int u, int w) const { return acc_a_[size_t(w) * w_ + u]; }
-  const std::array<int64_t, 3>& color_acc(int u, int w) const { return acc_c_[size_t(w) * w_ + u]; }
+  int64_t alpha_acc(int u, int w) const { return acc_[size_t(w) * w_ + u].a; }
+  std::array<int64_t, 3> color_acc(int u, int w) const {
+    const Acc& acc = acc_[size_t(w) * w_ + u];
+    return {acc.c[0], acc.c[1], acc.c[2]};
+  }
   int height() const { return h_; }
 
  private:
   Formats fm_;
   int w_, h_, shift_ = 0;
   std::vector<std::array<int64_t, 4>> lut_;
-  std::vector<int64_t> acc_a_;
-  std::vector<std::array<int64_t, 3>> acc_c_;
+  struct Acc {  // one ray's accumulators (Q1.A, Q1.C: at most 2^24, format.cpp)
+    int32_t a = 0, c[3] = {0, 0, 0};
+  };
+  std::vector<Acc> acc_;
 };
 
 }  // namespace ppconv

@@ -459,7 +459,7 @@ TEST(HandVectors, FrontToBackCompositingOfTheGoldenReference) {
         for (const auto& st : sq[to_string(rounding)]) {
           fc.composite(0, 0, st["sample"].get<int>());
           EXPECT_EQ(fc.alpha_acc(0, 0), st["a"].get<int64_t>()) << "alpha after sample " << i;
-          const auto& c = fc.color_acc(0, 0);
+          const auto c = fc.color_acc(0, 0);
           EXPECT_EQ(std::vector<int64_t>(c.begin(), c.end()), st["rgb"].get<std::vector<int64_t>>())
               << "colour after sample " << i;
           ++i;
