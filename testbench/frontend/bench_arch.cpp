@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "frontend/render.h"
-#include "levels/tables.h"
+#include "levels/child.h"
 
 using nlohmann::json;
 using namespace ppconv;

@@ -11,7 +11,6 @@
 // Each simulation runs in a child process of its own (SystemC elaborates once per process).
 #pragma once
 #include <array>
-#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +30,5 @@ nlohmann::json table4(double memory_cycle_ns = 8.0, bool whole_frame = true);
 
 // Text renderings, as the paper prints them.
 std::string format_table(int n, const nlohmann::json& t);
-
-// Runs f() in a forked child and returns its JSON (throws std::runtime_error if the child fails).
-nlohmann::json in_child(const std::function<nlohmann::json()>& f);
 
 }  // namespace ppconv

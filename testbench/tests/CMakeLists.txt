@@ -18,7 +18,8 @@ ppconv_test(ppconv_golden_tests golden 600
   test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp)
 target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
 ppconv_test(ppconv_vector_tests golden 600 test_vectors.cpp)
-ppconv_test(ppconv_scene_tests scene 600 test_scene.cpp)
+ppconv_test(ppconv_scene_tests scene 600
+  test_scene_keys.cpp test_scene_errors.cpp test_scene_volumes.cpp test_config.cpp test_builtins.cpp)
 ppconv_test(ppconv_wave_tests waves 600 test_wave_writer.cpp)
 target_include_directories(ppconv_wave_tests PRIVATE ${PPCONV_FSTAPI_DIR})  # reads FST back
 find_program(PPCONV_FST2VCD fst2vcd)  # optional cross-check with GTKWave's converters

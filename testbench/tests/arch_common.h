@@ -11,6 +11,7 @@
 #include "driver/driver.h"
 #include "frontend/render.h"
 #include "levels/cycle_level.h"
+#include "levels/child.h"
 #include "levels/tables.h"
 #include "modules/core_timing.h"
 #include "modules/register_file.h"

@@ -13,7 +13,7 @@
 #include "golden/shearwarp.h"
 #include "frontend/render.h"
 #include "levels/cycle_level.h"
-#include "levels/tables.h"
+#include "levels/child.h"
 #include "levels/tlm_level.h"
 
 using namespace ppconv;
