@@ -25,21 +25,27 @@ void AddressGenerator::start_frame() {
   running_ = true;
 }
 
+void AddressGenerator::end_of_elaboration() {
+  rst_ = link(rst_ni);
+  frame_start_ = link(frame_start_i);
+  bank_req_ = links(bank_req_o);
+}
+
 void AddressGenerator::tick() {
-  if (!rst_ni.read()) {
+  if (!rst_->read()) {
     running_ = false;
-    for (auto& o : bank_req_o) o.write(0);
+    for (auto* o : bank_req_) o->write(0);
     return;
   }
-  if (frame_start_i.read()) start_frame();
+  if (frame_start_->read()) start_frame();
   if (!running_ || t_ < 0 || t_ >= reads_) {
-    for (auto& o : bank_req_o) o.write(0);  // the preamble and the drain: no reads
+    for (auto* o : bank_req_) o->write(0);  // the preamble and the drain: no reads
     if (running_) ++t_;
     return;
   }
   if (g_ == 0) unit_.row_start();
   for (int p = 0; p < P_.Np; ++p)
-    bank_req_o[size_t(bank_of_pipe_[size_t(p)])].write(bank_req(true, uint32_t(unit_.word(p))));
+    bank_req_[size_t(bank_of_pipe_[size_t(p)])]->write(bank_req(true, uint32_t(unit_.word(p))));
   unit_.step();
   ++reads_done_;
   ++t_;

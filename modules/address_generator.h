@@ -19,6 +19,7 @@
 
 #include "modules/address_unit.h"
 #include "modules/core_params.h"
+#include "modules/port_links.h"
 #include "modules/register_file.h"
 
 namespace ppconv::hw {
@@ -39,6 +40,7 @@ class AddressGenerator : public sc_core::sc_module {
   int g() const { return g_; }
 
  private:
+  void end_of_elaboration() override;
   void tick();
   void start_frame();
   const CoreParams& P_;
@@ -50,6 +52,9 @@ class AddressGenerator : public sc_core::sc_module {
   int ext_j_ = 1, row_cycles_ = 1;
   int k_ = 0, r_ = 0, g_ = 0;
   std::vector<int> bank_of_pipe_;
+  // the ports' channels (port_links.h)
+  InLink<bool> rst_ = nullptr, frame_start_ = nullptr;
+  std::vector<OutLink<uint32_t>> bank_req_;
 };
 
 }  // namespace ppconv::hw

@@ -21,10 +21,16 @@ void BaseplaneMemory::clear(int w, int h) {
   std::fill(mem_.begin(), mem_.begin() + std::min(mem_.size(), size_t(w) * size_t(h)), Accum{});
 }
 
+void BaseplaneMemory::end_of_elaboration() {
+  rreq_ = links(rreq_i);
+  rdata_ = links(rdata_o);
+  wreq_ = links(wreq_i);
+}
+
 void BaseplaneMemory::tick() {
   const size_t n = size_t(w_) * size_t(h_);
-  for (auto& p : wreq_i) {
-    const BaseWrite& w = p.read();
+  for (const auto* p : wreq_) {
+    const BaseWrite& w = p->read();
     if (!w.we) continue;
     if (w.addr >= n) {
       SC_REPORT_ERROR("ppconv/baseplane_memory", "a write past the base plane");
@@ -33,15 +39,15 @@ void BaseplaneMemory::tick() {
     mem_[w.addr] = w.data;
     ++writes_;
   }
-  for (size_t i = 0; i < rreq_i.size(); ++i) {
-    const uint32_t r = rreq_i[i].read();
+  for (size_t i = 0; i < rreq_.size(); ++i) {
+    const uint32_t r = rreq_[i]->read();
     Accum a;
     if (r & kReqValid) {
       const uint32_t addr = r & ~kReqValid;
       if (addr < n) a = mem_[addr];
       else SC_REPORT_ERROR("ppconv/baseplane_memory", "a read past the base plane");
     }
-    rdata_o[i].write(a);
+    rdata_[i]->write(a);
   }
 }
 

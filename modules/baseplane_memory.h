@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "modules/port_links.h"
 #include "modules/sc_types.h"
 
 namespace ppconv::hw {
@@ -27,10 +28,15 @@ class BaseplaneMemory : public sc_core::sc_module {
   uint64_t writes() const { return writes_; }
 
  private:
+  void end_of_elaboration() override;
   void tick();
   std::vector<Accum> mem_;
   int w_ = 0, h_ = 0;
   uint64_t writes_ = 0;
+  // the ports' channels (port_links.h)
+  std::vector<InLink<uint32_t>> rreq_;
+  std::vector<OutLink<Accum>> rdata_;
+  std::vector<InLink<BaseWrite>> wreq_;
 };
 
 }  // namespace ppconv::hw

@@ -21,14 +21,24 @@ int ConvolutionPipeline::latency() const {
   return groups_[kI]->latency() + groups_[kJ]->latency() + groups_[kK]->latency() + 2;
 }
 
+void ConvolutionPipeline::end_of_elaboration() {
+  rst_ = link(rst_ni);
+  frame_start_ = link(frame_start_i);
+  voxel_ = link(voxel_i);
+  from_right_ = link(from_right_i);
+  from_left_ = link(from_left_i);
+  lateral_ = link(lateral_o);
+  sample_ = link(sample_o);
+}
+
 void ConvolutionPipeline::tick() {
-  if (!rst_ni.read()) {
+  if (!rst_->read()) {
     running_ = false;
     countdown_ = 0;
     return;
   }
   if (countdown_ && --countdown_ == 0) running_ = true;
-  const Lateral& in = reverse_ ? from_left_i.read() : from_right_i.read();  // direction selector
+  const Lateral& in = reverse_ ? from_left_->read() : from_right_->read();  // direction selector
   Lateral& out = out_;
   // The group boundaries are registers: k takes j's output of the last cycle, j i's. Stepping
   // k, then j, then i reads each output before its group overwrites it.
@@ -37,13 +47,13 @@ void ConvolutionPipeline::tick() {
   // The own voxel with its resampling position (the shear block) and sheared position.
   Element own;
   if (running_) {
-    if (shear_.element(&own)) own.v = voxel_i.read();
+    if (shear_.element(&own)) own.v = voxel_->read();
     if (!side_band_) own.id = -1;
   }
   groups_[kI]->step(own, in.group(kI), out.group(kI));
-  lateral_o.write(out);
-  sample_o.write(groups_[kK]->output());
-  if (frame_start_i.read()) {
+  lateral_->write(out);
+  sample_->write(groups_[kK]->output());
+  if (frame_start_->read()) {
     // a new frame: the registers are written; its first voxel arrives two edges from now (the
     // address generator asks at this edge, the bank answers at the next)
     shear_.start_frame();

@@ -11,6 +11,7 @@
 
 #include "modules/convolution_group.h"
 #include "modules/core_params.h"
+#include "modules/port_links.h"
 #include "modules/register_file.h"
 #include "modules/sc_types.h"
 #include "modules/shear_dda.h"
@@ -40,6 +41,7 @@ class ConvolutionPipeline : public sc_core::sc_module {
   bool frame_ok() const { return frame_ok_; }
 
  private:
+  void end_of_elaboration() override;
   void tick();
   const CoreParams& params_;
   const RegisterFile& regs_;
@@ -50,6 +52,12 @@ class ConvolutionPipeline : public sc_core::sc_module {
   bool side_band_ = true, frame_ok_ = true, reverse_ = false;  // reverse_: the lateral input from the left
   int countdown_ = 0;  // cycles from frame_start_i to the frame's first voxel: the bank's two edges
   bool running_ = false;
+  // the ports' channels (port_links.h)
+  InLink<bool> rst_ = nullptr, frame_start_ = nullptr;
+  InLink<uint32_t> voxel_ = nullptr;
+  InLink<Lateral> from_right_ = nullptr, from_left_ = nullptr;
+  OutLink<Lateral> lateral_ = nullptr;
+  OutLink<Element> sample_ = nullptr;
 };
 
 }  // namespace ppconv::hw

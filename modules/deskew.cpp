@@ -14,8 +14,15 @@ Deskew::Deskew(sc_core::sc_module_name name, const CoreParams& params, const Reg
   dont_initialize();
 }
 
+void Deskew::end_of_elaboration() {
+  frame_start_ = link(frame_start_i);
+  sample_ = links(sample_i);
+  smp_ = links(smp_o);
+  last_ = link(last_o);
+}
+
 void Deskew::tick() {
-  if (frame_start_i.read()) {
+  if (frame_start_->read()) {
     shift_ = regs_.fault() == FAULT_DESKEW_LANE ? 1 : 0;
     seen_last_ = false;
   }
@@ -23,7 +30,7 @@ void Deskew::tick() {
   std::fill(lanes_.begin(), lanes_.end(), nullptr);
   bool last = false;
   for (int n = 0; n < Np; ++n) {
-    const Element& e = sample_i[size_t(n)].read();
+    const Element& e = sample_[size_t(n)]->read();
     if (e.has(kLast) && e.live() && !seen_last_) last = true;
     constexpr uint8_t enabled = kLive | kEi | kEj | kEk;
     if ((e.flags & enabled) != enabled) continue;
@@ -35,9 +42,9 @@ void Deskew::tick() {
     const Element* e = lanes_[size_t(n)];
     SampleTrace s;  // none: all zero
     if (e) s = {true, e->si, e->sj, e->k, e->u, e->w, uint32_t(e->v)};
-    smp_o[size_t(n)].write(s);
+    smp_[size_t(n)]->write(s);
   }
-  last_o.write(last);
+  last_->write(last);
 }
 
 }  // namespace ppconv::hw

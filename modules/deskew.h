@@ -10,6 +10,7 @@
 
 #include "modules/core_params.h"
 #include "modules/register_file.h"
+#include "modules/port_links.h"
 #include "modules/sc_types.h"
 
 namespace ppconv::hw {
@@ -25,12 +26,18 @@ class Deskew : public sc_core::sc_module {
   Deskew(sc_core::sc_module_name name, const CoreParams& params, const RegisterFile& regs);
 
  private:
+  void end_of_elaboration() override;
   void tick();
   const CoreParams& P_;
   const RegisterFile& regs_;
   int shift_ = 0;  // the deskew-lane+1 fault
   bool seen_last_ = false;
   std::vector<const Element*> lanes_;  // this cycle's sample by rendering pipeline
+  // the ports' channels (port_links.h)
+  InLink<bool> frame_start_ = nullptr;
+  std::vector<InLink<Element>> sample_;
+  std::vector<OutLink<SampleTrace>> smp_;
+  OutLink<bool> last_ = nullptr;
 };
 
 }  // namespace ppconv::hw

@@ -11,21 +11,26 @@ MemoryBank::MemoryBank(sc_core::sc_module_name name, size_t words) : sc_module(n
   dont_initialize();
 }
 
+void MemoryBank::end_of_elaboration() {
+  req_ = link(req_i);
+  rdata_ = link(rdata_o);
+}
+
 void MemoryBank::tick() {
-  const uint32_t r = req_i.read();
+  const uint32_t r = req_->read();
   last_ = -1;
   if (!(r & kReqValid)) {
-    rdata_o.write(0);
+    rdata_->write(0);
     return;
   }
   const uint32_t i = r & ~kReqValid;
   if (i >= mem_.size()) {
     ++bad_;
     SC_REPORT_ERROR("ppconv/memory_bank", "a read past the bank's words");
-    rdata_o.write(0);
+    rdata_->write(0);
     return;
   }
-  rdata_o.write(mem_[i]);
+  rdata_->write(mem_[i]);
   last_ = i;
   ++reads_;
 }

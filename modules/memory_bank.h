@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "modules/port_links.h"
+
 namespace ppconv::hw {
 
 class MemoryBank : public sc_core::sc_module {
@@ -23,10 +25,14 @@ class MemoryBank : public sc_core::sc_module {
   int64_t last_index() const { return last_; }  // the word read at the last edge (-1: none)
 
  private:
+  void end_of_elaboration() override;
   void tick();
   std::vector<uint16_t> mem_;
   uint64_t reads_ = 0, bad_ = 0;
   int64_t last_ = -1;
+  // the ports' channels (port_links.h)
+  InLink<uint32_t> req_ = nullptr;
+  OutLink<uint32_t> rdata_ = nullptr;
 };
 
 }  // namespace ppconv::hw

@@ -18,19 +18,30 @@ RenderingPipelines::RenderingPipelines(sc_core::sc_module_name name, const CoreP
   dont_initialize();
 }
 
+void RenderingPipelines::end_of_elaboration() {
+  rst_ = link(rst_ni);
+  frame_start_ = link(frame_start_i);
+  last_ = link(last_i);
+  smp_ = links(smp_i);
+  bp_rdata_ = links(bp_rdata_i);
+  bp_rreq_ = links(bp_rreq_o);
+  bp_wreq_ = links(bp_wreq_o);
+  frame_done_ = link(frame_done_o);
+}
+
 void RenderingPipelines::tick() {
   const int Np = P_.Np;
-  if (!rst_ni.read()) {
+  if (!rst_->read()) {
     for (int n = 0; n < Np; ++n) {
       s1_[size_t(n)] = s2_[size_t(n)] = Stage{};
-      bp_rreq_o[size_t(n)].write(0);
-      bp_wreq_o[size_t(n)].write(BaseWrite{});
+      bp_rreq_[size_t(n)]->write(0);
+      bp_wreq_[size_t(n)]->write(BaseWrite{});
     }
     last1_ = last2_ = false;
-    frame_done_o.write(false);
+    frame_done_->write(false);
     return;
   }
-  if (frame_start_i.read()) {
+  if (frame_start_->read()) {
     const bool round = P_.fmt.rounding == Rounding::nearest;
     arith_.nearest = regs_.fault() == FAULT_COMPOSITING_ROUNDING ? !round : round;
     lut_shift_ = P_.voxel_bits - P_.fmt.lut_index();
@@ -45,13 +56,13 @@ void RenderingPipelines::tick() {
     if (c.valid) {
       w.we = true;
       w.addr = c.addr;
-      w.data = arith_.composite(bp_rdata_i[size_t(n)].read(), c.lut);
+      w.data = arith_.composite(bp_rdata_[size_t(n)]->read(), c.lut);
       ++samples_;
     }
-    bp_wreq_o[size_t(n)].write(w);
+    bp_wreq_[size_t(n)]->write(w);
     s2_[size_t(n)] = s1_[size_t(n)];
     // the first stage: classify this cycle's sample and ask for its ray's accumulator
-    const SampleTrace& s = smp_i[size_t(n)].read();
+    const SampleTrace& s = smp_[size_t(n)]->read();
     Stage& a = s1_[size_t(n)];
     a.valid = false;
     if (s.valid && composite_) {
@@ -64,11 +75,11 @@ void RenderingPipelines::tick() {
         a.lut = regs_.lut(int(s.s >> lut_shift_));
       }
     }
-    bp_rreq_o[size_t(n)].write(bank_req(a.valid, a.addr));
+    bp_rreq_[size_t(n)]->write(bank_req(a.valid, a.addr));
   }
-  frame_done_o.write(last2_);
+  frame_done_->write(last2_);
   last2_ = last1_;
-  last1_ = last_i.read();
+  last1_ = last_->read();
 }
 
 }  // namespace ppconv::hw

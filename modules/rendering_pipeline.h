@@ -12,6 +12,7 @@
 #include "modules/compositing.h"
 #include "modules/core_params.h"
 #include "modules/register_file.h"
+#include "modules/port_links.h"
 #include "modules/sc_types.h"
 
 namespace ppconv::hw {
@@ -37,6 +38,7 @@ class RenderingPipelines : public sc_core::sc_module {
   using Arith = Compositing;
 
  private:
+  void end_of_elaboration() override;
   void tick();
   struct Stage {
     bool valid = false, last = false;
@@ -51,6 +53,13 @@ class RenderingPipelines : public sc_core::sc_module {
   std::vector<Stage> s1_, s2_;  // per lane: the read issued, the read in the memory
   bool last1_ = false, last2_ = false;
   uint64_t samples_ = 0, range_errors_ = 0;
+  // the ports' channels (port_links.h)
+  InLink<bool> rst_ = nullptr, frame_start_ = nullptr, last_ = nullptr;
+  std::vector<InLink<SampleTrace>> smp_;
+  std::vector<InLink<Accum>> bp_rdata_;
+  std::vector<OutLink<uint32_t>> bp_rreq_;
+  std::vector<OutLink<BaseWrite>> bp_wreq_;
+  OutLink<bool> frame_done_ = nullptr;
 };
 
 }  // namespace ppconv::hw
