@@ -101,6 +101,8 @@ void ShearDda::load_j(bool reload) {
   sj_ = s;
   jnext_ = next;
   j_ = resolve_slot(Tj_, Dj_, Aj_, F_, Pb_, round_phase_);
+  const bool ej = j_.enabled && sj_ >= slot_lo_ && sj_ <= hi_j_ && j_.ray >= 0 && j_.ray < base_h_;
+  row_flags_ = uint8_t(kLive | (ej ? kEj : 0) | (jnext_ ? kJnext : 0));
 }
 
 bool ShearDda::element(Element* e) {
@@ -113,9 +115,8 @@ bool ShearDda::element(Element* e) {
   e->w = int16_t(j_.ray);
   e->pj = uint16_t(j_.phase);
   const bool ei = (i.enabled != invert_ei_) && si_ >= slot_lo_ && si_ <= hi_i_ && i.ray >= 0 && i.ray < base_w_;
-  const bool ej = j_.enabled && sj_ >= slot_lo_ && sj_ <= hi_j_ && j_.ray >= 0 && j_.ray < base_h_;
   const bool read = t_ >= 0 && t_ < reads_;
-  e->flags = uint8_t(kLive | (ei ? kEi : 0) | (ej ? kEj : 0) | (jnext_ ? kJnext : 0) | (t_ + 1 == reads_ ? kLast : 0));
+  e->flags = uint8_t(row_flags_ | (ei ? kEi : 0) | (t_ + 1 == reads_ ? kLast : 0));
   e->m = int16_t(g_ * P_.Np + p_);
   e->id = read ? int32_t(t_ * P_.Np + p_) : -1;
   // one step of the stream

@@ -74,6 +74,7 @@ class ShearDda {
   int64_t sj_ = 0, Tj_ = 0, Dj_ = 0, Aj_ = 0;
   bool jnext_ = false;
   SlotState j_;
+  uint8_t row_flags_ = 0;  // the flags the row's j-slot gives every element of the row: kLive, kEj, kJnext
 };
 
 }  // namespace ppconv::hw
