@@ -25,9 +25,27 @@ Layout Layout::for_volume(const std::array<int, 3>& dims, int Np, int M, bool bo
 }
 
 void load_banks(const Volume& vol, const Layout& L, std::vector<uint16_t*>& banks) {
+  // Layout::bank and Layout::word row by row: along a row m_s = (x + y + z) mod X_p steps by one
+  // and wraps at X_p (a multiple of N_p), so its bank m_s mod N_p and its word offset m_s / N_p
+  // step without a division per voxel.
+  const long X = L.ext[0], row_words = X / L.Np, slice_words = X * L.ext[1] / L.Np;
   for (int z = 0; z < vol.dims[2]; ++z)
-    for (int y = 0; y < vol.dims[1]; ++y)
-      for (int x = 0; x < vol.dims[0]; ++x) banks[size_t(L.bank(x, y, z))][L.word(x, y, z)] = vol.at(x, y, z);
+    for (int y = 0; y < vol.dims[1]; ++y) {
+      const long ms = (long(y) + z) % X;
+      long bank = ms % L.Np, q = ms / L.Np, left = X - ms;  // left: voxels to the wrap
+      const long base = long(y) * row_words + long(z) * slice_words;
+      const uint16_t* v = &vol.data[(size_t(z) * size_t(vol.dims[1]) + size_t(y)) * size_t(vol.dims[0])];
+      for (int x = 0; x < vol.dims[0]; ++x) {
+        banks[size_t(bank)][base + q] = v[x];
+        if (--left == 0) {
+          bank = q = 0;
+          left = X;
+        } else if (++bank == L.Np) {
+          bank = 0;
+          ++q;
+        }
+      }
+    }
 }
 
 FrameProgram program_frame(const FrameSpec& f) {

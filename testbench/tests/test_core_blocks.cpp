@@ -4,7 +4,9 @@
 // for a case worked by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
+#include <tuple>
 #include <random>
 #include <set>
 
@@ -105,6 +107,37 @@ TEST(SkewedMemory, EveryCyclesReadsHitDistinctBanksAndEachVoxelIsReadOnce) {
 
 // The shear DDA steps its values by adds (N_p D a cycle, -d D a row, EXT_I D at a wrap, one multiply
 // a slice): every slot it gives has the ray, enable and phase of the direct value T0 + slot D.
+// The driver loads the banks row by row, stepping the skew index; each voxel must land where the
+// layout's equations put it: bank (x + y + z) mod N_p, word floor(m_s / N_p) + y X_p/N_p +
+// z X_p Y_p/N_p with m_s = (x + y + z) mod X_p, the padding 0.
+TEST(SkewedMemory, LoadBanksPutsEachVoxelWhereEquations10To12Say) {
+  for (const auto& [dims, Np, M, border] : std::vector<std::tuple<std::array<int, 3>, int, int, bool>>{
+           {{5, 7, 3}, 4, 2, false}, {{9, 4, 6}, 2, 3, true}, {{16, 16, 16}, 8, 3, false}, {{3, 3, 3}, 1, 2, true},
+           {{13, 2, 5}, 16, 4, true}}) {
+    SCOPED_TRACE(std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " N_p=" +
+                 std::to_string(Np));
+    Volume vol(dims[0], dims[1], dims[2], 12);
+    for (size_t n = 0; n < vol.data.size(); ++n) vol.data[n] = uint16_t(1 + n % 4000);
+    const Layout L = Layout::for_volume(dims, Np, M, border);
+    std::vector<std::vector<uint16_t>> store(size_t(Np), std::vector<uint16_t>(size_t(L.bank_words()), 0));
+    std::vector<uint16_t*> banks;
+    for (auto& b : store) banks.push_back(b.data());
+    load_banks(vol, L, banks);
+    size_t placed = 0;
+    for (int z = 0; z < dims[2]; ++z)
+      for (int y = 0; y < dims[1]; ++y)
+        for (int x = 0; x < dims[0]; ++x) {
+          const long ms = (long(x) + y + z) % L.ext[0];
+          const long word = ms / Np + long(y) * (L.ext[0] / Np) + long(z) * (long(L.ext[0]) * L.ext[1] / Np);
+          ASSERT_EQ(store[size_t((x + y + z) % Np)][size_t(word)], vol.at(x, y, z)) << "voxel " << x << "," << y << "," << z;
+          ++placed;
+        }
+    size_t nonzero = 0;
+    for (const auto& b : store) nonzero += size_t(std::count_if(b.begin(), b.end(), [](uint16_t v) { return v != 0; }));
+    EXPECT_EQ(nonzero, placed) << "words written outside the volume's places";
+  }
+}
+
 TEST(ShearDDA, IncrementalStepsGiveTheDirectValuesRayEnableAndPhase) {
   for (const auto& sets : {std::vector<std::string>{"volume.size=32", "view.projection=perspective", "view.yaw=20",
                                                     "view.pitch=10", "kernel.name=lagrange3"},
