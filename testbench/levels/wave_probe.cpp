@@ -28,10 +28,10 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, System& sys, const WaveOption
   clk_ = add(top, core + ".clk_i", 1, false);
   start_ = add(top, core + ".frame_start_i", 1, false);
   done_ = add(top, core + ".frame_done_o", 1, false);
-  ag_cycle_ = add(top, ag + ".cycle", 32, true);
-  ag_slice_ = add(top, ag + ".slice", 16, true);
-  ag_row_ = add(top, ag + ".row", 16, true);
-  ag_g_ = add(top, ag + ".g", 16, true);
+  ag_cycle_ = add(top, ag + ".cycle_q", 32, true);
+  ag_slice_ = add(top, ag + ".slice_q", 16, true);
+  ag_row_ = add(top, ag + ".row_q", 16, true);
+  ag_g_ = add(top, ag + ".g_q", 16, true);
   if (!top.signals.empty()) gtkw_groups_.push_back(top);
   const int sum_bits = P.stage_bits + P.weight_bits + 4;  // a stage's partial sum before rounding
   const char* gname[3] = {"i_group", "j_group", "k_group"};
@@ -43,13 +43,13 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, System& sys, const WaveOption
       const std::string base = pp + "." + gname[a] + ".";
       WaveGroup grp{"pipe" + idx + " " + gname[a], {}};
       GroupHandles& h = gh[size_t(a)];
-      h.D = add(grp, base + "W0_D", a == kI ? P.voxel_bits + 1 : P.stage_bits, true);
-      h.A0 = add(grp, base + "W0_A", P.slot_bits, true);
-      h.B0 = add(grp, base + "W0_B", P.slot_bits, true);
-      for (int s = 0; s < P.M; ++s) h.c.push_back(add(grp, base + "W" + std::to_string(s) + "_c", sum_bits, true));
+      h.D = add(grp, base + "W0_D_q", a == kI ? P.voxel_bits + 1 : P.stage_bits, true);
+      h.A0 = add(grp, base + "W0_A_q", P.slot_bits, true);
+      h.B0 = add(grp, base + "W0_B_q", P.slot_bits, true);
+      for (int s = 0; s < P.M; ++s) h.c.push_back(add(grp, base + "W" + std::to_string(s) + "_c_q", sum_bits, true));
       for (int s = 0; s + 1 < P.M; ++s) {
-        h.a.push_back(add(grp, base + "W" + std::to_string(s) + "_a", P.slot_bits, true));
-        h.b.push_back(add(grp, base + "W" + std::to_string(s) + "_b", P.slot_bits, true));
+        h.a.push_back(add(grp, base + "W" + std::to_string(s) + "_a_q", P.slot_bits, true));
+        h.b.push_back(add(grp, base + "W" + std::to_string(s) + "_b_q", P.slot_bits, true));
         h.sel.push_back(add(grp, base + "W" + std::to_string(s) + "_sel", 2, false));
       }
       if (!grp.signals.empty()) gtkw_groups_.push_back(std::move(grp));

@@ -1,11 +1,12 @@
 // ppconv — opt-in, scoped and windowed waves of the cycle level: a monitor of the testbench that
 // samples the architecture's registers and the core's ports once a cycle and writes the changes to
 // an FST (or VCD) dump, with paths derived from the SystemC object names and the registers named
-// as in the paper's figures and tables:
+// as in the paper's figures and tables, with the _q suffix of a register (the Verilog core's
+// convention; the selectors are combinational and have none):
 //   top.core.{clk_i, frame_start_i, frame_done_o}, top.core.bank_req_o[n], top.core.bank_rdata_i[n],
 //   top.core.smp_o[n].{valid, s}, top.core.bp_wreq_o[n].{we, addr}
-//   top.core.address_generator.{cycle, slice, row, g}
-//   top.core.pipe[n].{i_group, j_group, k_group}.{W0_D, W0_A, W0_B, W<s>_c, W<s>_a, W<s>_b, W<s>_sel}
+//   top.core.address_generator.{cycle_q, slice_q, row_q, g_q}
+//   top.core.pipe[n].{i_group, j_group, k_group}.{W0_D_q, W0_A_q, W0_B_q, W<s>_c_q, W<s>_a_q, W<s>_b_q, W<s>_sel}
 //     W0_D: the stage-0 operand (the element after the folding delay); W<s>_c: stage s's
 //     partial sum; W0_A / W0_B: resampling position (the slot the chain serves) and sheared
 //     position (where its own element lies) entering stage 0; W<s>_a / W<s>_b: the same for the
