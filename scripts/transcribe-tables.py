@@ -2,7 +2,7 @@
 """Transcribes the paper's Tables 1, 2 and 4 from its markdown copy into vectors/ (run once;
 the JSON files are the golden files the tests compare with; they change only by running this).
 
-Usage: scripts/transcribe-tables.py [PAPER.md]   (default: ../shared/paper/ogata2000-*.md)
+Usage: scripts/transcribe-tables.py PAPER.md   (a markdown copy of the paper; not shipped here)
 
 Corrections, both from the paper's results:
  - Table 1, time 5, W0-D: the copy prints v001 v101 v201 v301, which contradicts equation 12
@@ -10,10 +10,12 @@ Corrections, both from the paper's results:
  - Table 2: "i" in the copy is a garbled 1 (resampling positions "i00" = 100); the sheared
    positions' "t" superscripts are the dagger of the paper ("0^t" = 0 dagger).
 """
-import glob, json, os, re, sys
+import json, os, re, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-paper = sys.argv[1] if len(sys.argv) > 1 else glob.glob(os.path.join(here, "../../shared/paper/ogata2000-*.md"))[0]
+if len(sys.argv) != 2:
+    sys.exit("usage: scripts/transcribe-tables.py PAPER.md (a markdown copy of the paper)")
+paper = sys.argv[1]
 text = open(paper, encoding="utf-8").read()
 
 def rows_between(start, end):
