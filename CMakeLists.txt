@@ -33,6 +33,7 @@ include(GoogleTest)
 
 # The folders, in the order of their arrows (each uses only those before it):
 #   modules/              the model under test (SystemC, cycle and tlm levels): includes nothing else
+#   modules/rtl           the Verilog core (rtl/) verilated, behind the same ports (the rtl level)
 #   testbench/support     wave dumps, atomic files
 #   testbench/golden      the golden reference model (reads the model's format description only)
 #   testbench/driver      the host's driver: frame registers, the skewed memory's layout
@@ -42,6 +43,7 @@ include(GoogleTest)
 #   testbench/frontend    scenes, outputs, the command line, the benchmarks
 #   testbench/tests       the tests
 add_subdirectory(modules)
+add_subdirectory(modules/rtl)
 add_subdirectory(testbench/support)
 add_subdirectory(testbench/golden)
 add_subdirectory(testbench/driver)

@@ -5,20 +5,13 @@
 namespace ppconv::hw {
 
 Core::Core(sc_core::sc_module_name name, const CoreParams& params, const CoreOptions& opt)
-    : sc_module(name),
-      params_(params),
+    : CorePorts(name, params),
       regs_(params_),
       weights_(params_, regs_),
       address_generator("address_generator", params_, regs_),
       deskew("deskew", params_, regs_),
       rendering("rendering", params_, regs_, !opt.table.on) {
   const size_t Np = size_t(params_.Np);
-  bank_req_o.init(Np);
-  bank_rdata_i.init(Np);
-  bp_rreq_o.init(Np);
-  bp_rdata_i.init(Np);
-  bp_wreq_o.init(Np);
-  smp_o.init(Np);
   pipe.init(Np, [&](const char* n, size_t i) {
     return new ConvolutionPipeline(n, int(i), params_, regs_, weights_, opt.table, opt.side_band);
   });

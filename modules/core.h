@@ -10,6 +10,7 @@
 #include "modules/address_generator.h"
 #include "modules/convolution_pipeline.h"
 #include "modules/core_params.h"
+#include "modules/core_ports.h"
 #include "modules/deskew.h"
 #include "modules/register_file.h"
 #include "modules/rendering_pipeline.h"
@@ -23,30 +24,16 @@ struct CoreOptions {
   bool side_band = true;  // fill the observation side band (tags, sheared positions)
 };
 
-class Core : public sc_core::sc_module {
+class Core : public CorePorts {
  public:
-  sc_core::sc_in<bool> clk_i{"clk_i"};
-  sc_core::sc_in<bool> rst_ni{"rst_ni"};          // synchronous, active low
-  sc_core::sc_in<bool> reg_we_i{"reg_we_i"};      // the register port: one write a cycle
-  sc_core::sc_in<uint32_t> reg_addr_i{"reg_addr_i"};
-  sc_core::sc_in<uint64_t> reg_wdata_i{"reg_wdata_i"};
-  sc_core::sc_in<bool> frame_start_i{"frame_start_i"};  // one cycle: run a frame from the registers
-  sc_core::sc_out<bool> frame_done_o{"frame_done_o"};   // one cycle: the frame's last sample is written
-  sc_core::sc_vector<sc_core::sc_out<uint32_t>> bank_req_o{"bank_req_o"};  // per bank: {valid, word}
-  sc_core::sc_vector<sc_core::sc_in<uint32_t>> bank_rdata_i{"bank_rdata_i"};  // the word asked the cycle before
-  sc_core::sc_vector<sc_core::sc_out<uint32_t>> bp_rreq_o{"bp_rreq_o"};   // per rendering pipeline: {valid, address}
-  sc_core::sc_vector<sc_core::sc_in<Accum>> bp_rdata_i{"bp_rdata_i"};     // the accumulator asked the cycle before
-  sc_core::sc_vector<sc_core::sc_out<BaseWrite>> bp_wreq_o{"bp_wreq_o"};  // {we, address, accumulator}
-  sc_core::sc_vector<sc_core::sc_out<SampleTrace>> smp_o{"smp_o"};        // the sample trace (observation)
-
   Core(sc_core::sc_module_name name, const CoreParams& params, const CoreOptions& opt = {});
 
-  const CoreParams& params() const { return params_; }
+  const char* level() const override { return "cycle"; }
+  uint64_t samples() const override { return rendering.samples(); }
+  uint64_t bad_register_writes() const override { return bad_writes_; }
   const RegisterFile& registers() const { return regs_; }
   uint64_t register_writes() const { return regs_.writes(); }
-  uint64_t bad_register_writes() const { return bad_writes_; }
 
-  CoreParams params_;
   RegisterFile regs_;
   WeightGenerator weights_;
   AddressGenerator address_generator;

@@ -72,7 +72,7 @@ CoreParams derive_core_params(const CoreRequest& r) {
   return p;
 }
 
-std::string verilog_parameters(const CoreParams& p) {
+std::string verilog_parameters(const CoreParams& p, bool table_mode) {
   std::ostringstream os;
   const Formats& f = p.fmt;
   os << "-GN_P=" << p.Np << " -GLOG2_N_P=" << p.log2_Np << " -GM=" << p.M << " -GV_MAX=" << p.V_max
@@ -84,7 +84,7 @@ std::string verilog_parameters(const CoreParams& p) {
      << " -GBANK_ADDR_W=" << p.bank_addr_bits << " -GBP_ADDR_W=" << p.bp_addr_bits << " -GFOLDS=" << p.folds
      << " -GJ_DELAY_CAP=" << p.j_delay_capacity << " -GK_DELAY_CAP=" << p.k_delay_capacity
      << " -GLEFT_FOLDING_CAP=" << p.left_folding_capacity << " -GROUND_NEAREST=" << (f.rounding == Rounding::nearest)
-     << " -GSATURATE=" << (f.saturate ? 1 : 0) << " -GWEIGHT_TABLE=" << (p.weight_table ? 1 : 0);
+     << " -GSATURATE=" << (f.saturate ? 1 : 0) << " -GWEIGHT_TABLE=" << (p.weight_table ? 1 : 0) << " -GTABLE_MODE=" << (table_mode ? 1 : 0);
   return os.str();
 }
 

@@ -79,7 +79,8 @@ struct CoreParams {
 // The one derivation. Throws ParamError for a request the hardware cannot serve.
 CoreParams derive_core_params(const CoreRequest& r);
 
-// The Verilog core's parameters for the same configuration, as `-G` options (issue: rtl level).
-std::string verilog_parameters(const CoreParams& p);
+// The Verilog core's parameters for the same configuration, as Verilator `-G` options; table_mode
+// builds the core for Tables 1 and 2 (identifier weights, 64-bit sums, no compositing).
+std::string verilog_parameters(const CoreParams& p, bool table_mode = false);
 
 }  // namespace ppconv::hw

@@ -1,10 +1,16 @@
 #include "modules/system.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace ppconv::hw {
 
 System::System(sc_core::sc_module_name name, const CoreParams& params, size_t bank_words, size_t base_words,
-               const CoreOptions& opt)
-    : sc_module(name), core("core", params, opt), baseplane("baseplane", params.Np, base_words) {
+               const CoreOptions& opt, const CoreFactory& make_core)
+    : sc_module(name),
+      core_owner_(make_core ? make_core("core", params) : new Core("core", params, opt)),
+      core(*core_owner_),
+      baseplane("baseplane", params.Np, base_words) {
   const size_t Np = size_t(params.Np);
   bank.init(Np, [&](const char* n, size_t) { return new MemoryBank(n, bank_words); });
   smp.init(Np);
@@ -35,6 +41,12 @@ System::System(sc_core::sc_module_name name, const CoreParams& params, size_t ba
     baseplane.wreq_i[n](bp_wreq[n]);
     core.smp_o[n](smp[n]);
   }
+}
+
+Core& System::cycle_core() const {
+  auto* c = dynamic_cast<Core*>(core_owner_.get());
+  if (!c) throw std::logic_error(std::string("this system's core is the ") + core.level() + " core, not the cycle core");
+  return *c;
 }
 
 }  // namespace ppconv::hw

@@ -6,6 +6,7 @@
 #pragma once
 #include <systemc>
 
+#include <functional>
 #include <memory>
 
 #include "modules/baseplane_memory.h"
@@ -18,12 +19,22 @@ class System : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk_i{"clk_i"};
 
+  // Makes the core the system is built around; none: the SystemC core at cycle level (hw::Core).
+  using CoreFactory = std::function<CorePorts*(const char* name, const CoreParams& params)>;
+
   // bank_words: each bank's words (the volume's storage X_p Y_p Z_p / N_p); base_words: the
   // base plane's pixels.
   System(sc_core::sc_module_name name, const CoreParams& params, size_t bank_words, size_t base_words,
-         const CoreOptions& opt = {});
+         const CoreOptions& opt = {}, const CoreFactory& make_core = {});
 
-  Core core;
+ private:
+  std::unique_ptr<CorePorts> core_owner_;
+
+ public:
+  CorePorts& core;  // seen through its ports only
+  // The SystemC core's blocks (the tables and the waves read its registers); throws
+  // std::logic_error when the system holds another core.
+  Core& cycle_core() const;
   sc_core::sc_vector<MemoryBank> bank{"bank"};
   BaseplaneMemory baseplane;
 

@@ -134,8 +134,11 @@ module convolution_group #(
 
   localparam integer ROM_N = (TABLE_MODE != 0 || M <= 3) ? 2 * PH * M : 1;
   localparam integer WV_W = TABLE_MODE ? 64 : WEIGHT_W;  // a weight's width
+  // memories: no toggle coverage of their words (ROM, RAM contents)
+  /*verilator coverage_off*/
   reg signed [WV_W-1:0] rom_q [0:ROM_N-1];    // [truncated][phase][tap]
   reg signed [WV_W-1:0] box_q [0:2*M-1];      // [truncated][tap]
+  /*verilator coverage_on*/
   integer ri, rl, rt;
   initial begin
     for (rt = 0; rt < 2; rt = rt + 1)

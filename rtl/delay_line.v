@@ -18,7 +18,10 @@ module delay_line #(
   localparam integer DEPTH = CAP + 2;
   localparam integer AW = (DEPTH <= 2) ? 1 : $clog2(DEPTH);
 
+  // memories: no toggle coverage of their words (ROM, RAM contents)
+  /*verilator coverage_off*/
   reg [WIDTH-1:0] mem_q [0:DEPTH-1];
+  /*verilator coverage_on*/
   reg [AW-1:0] wp_q;     // the word written this cycle
   reg [31:0] fill_q;     // words written this frame, up to len_i
 

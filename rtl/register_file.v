@@ -12,7 +12,10 @@ module register_file (
   output wire [34*64-1:0] regs_o   // register r at [r*64 +: 64]
 );
   localparam integer N_REGS = 34;
+  // memories: no toggle coverage of their words (ROM, RAM contents)
+  /*verilator coverage_off*/
   reg [63:0] regs_q [0:N_REGS-1];
+  /*verilator coverage_on*/
   integer r;
   initial for (r = 0; r < N_REGS; r = r + 1) regs_q[r] = 64'd0;
   always @(posedge clk_i)

@@ -43,10 +43,13 @@ module rendering_pipelines #(
   localparam integer E = LUT_W + 1;  // a LUT channel, unsigned Q1.L
 
   // ---- the transfer-function table
+  // memories: no toggle coverage of their words (ROM, RAM contents)
+  /*verilator coverage_off*/
   reg [E-1:0] lut_r_q [0:(1<<LUT_INDEX_W)-1];
   reg [E-1:0] lut_g_q [0:(1<<LUT_INDEX_W)-1];
   reg [E-1:0] lut_b_q [0:(1<<LUT_INDEX_W)-1];
   reg [E-1:0] lut_a_q [0:(1<<LUT_INDEX_W)-1];
+  /*verilator coverage_on*/
   wire [31:0] lut_off = reg_addr_i - 32'h0002_0000;
   always @(posedge clk_i) begin
     if (rst_ni && reg_we_i && reg_addr_i >= 32'h0002_0000 && lut_off < 2 * (1 << LUT_INDEX_W)) begin

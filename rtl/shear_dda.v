@@ -54,10 +54,13 @@ module shear_dda #(
   localparam integer LOG2_N_P = $clog2(N_P);
 
   // ---------------------------------------------------------------- the slice table's copy
+  // memories: no toggle coverage of their words (ROM, RAM contents)
+  /*verilator coverage_off*/
   reg signed [DDA_W-1:0] t0i_q [0:V_MAX-1];
   reg signed [DDA_W-1:0] t0j_q [0:V_MAX-1];
   reg signed [DDA_W-1:0] d_q   [0:V_MAX-1];
   reg signed [DDA_W-1:0] a_q   [0:V_MAX-1];
+  /*verilator coverage_on*/
   wire [31:0] slice_off = reg_addr_i - 32'h0001_0000;
   always @(posedge clk_i) begin
     if (en_i && reg_we_i && reg_addr_i >= 32'h0001_0000 && slice_off < 4 * V_MAX) begin

@@ -11,6 +11,7 @@
 #include "golden/error.h"
 #include "frontend/image_io.h"
 #include "frontend/render.h"
+#include "levels/rtl_select.h"
 #include "levels/tables.h"
 #include "modules/register_map.h"
 
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   render->add_option("SCENE", scene, "scene file (TOML) or builtin:NAME (see `ppconv scenes`)")->required();
   render->add_option("--level", level,
-                     "model level: golden-float, golden-fixed, raycast, tlm, cycle (default: the scene's "
+                     "model level: golden-float, golden-fixed, raycast, tlm, cycle, rtl (default: the scene's "
                      "render.level, golden-float)");
   render->add_option("--out", out, "output folder (created if missing)")->capture_default_str();
   render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
@@ -115,14 +116,24 @@ int main(int argc, char** argv) {
   render->add_flag("--quiet", quiet, "no progress or summary");
   std::string fault_name;
   render->add_option("--fault", fault_name,
-                     "tlm and cycle levels: inject a fault of the catalogue into the model under test (`ppconv "
+                     "tlm, cycle and rtl levels: inject a fault of the catalogue into the model under test (`ppconv "
                      "faults` lists them); the cross-check against golden-fixed must then fail");
   std::string waves, waves_scope, waves_window;
-  render->add_option("--waves", waves, "cycle level: dump waves to FILE.fst (or .vcd), with FILE.gtkw beside it");
+  render->add_option("--waves", waves,
+                     "cycle level: dump waves to FILE.fst (or .vcd), with FILE.gtkw beside it; rtl level: Verilator's "
+                     "FST dump of the Verilog core");
   render->add_option("--waves-scope", waves_scope,
                      "comma-separated name prefixes to dump, e.g. top.pipe[1] or top.pipe[0].i_group,top.address_generator "
                      "(default: everything)");
   render->add_option("--waves-window", waves_window, "FIRST:LAST cycles to dump (default: the whole frame)");
+  bool lockstep = false;
+  std::string coverage;
+  render->add_flag("--lockstep", lockstep,
+                   "rtl level: run the SystemC cycle core beside the Verilog core and compare their ports every cycle");
+  render->add_option("--coverage", coverage,
+                     "rtl level: write Verilator's line coverage of the core to FILE (coverage.dat; the configurations "
+                     "built with coverage, ppconv rtl-configs)");
+  auto* rtl_configs = app.add_subcommand("rtl-configs", "List the Verilog core's configurations this build verilated");
 
   auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
   auto* faults = app.add_subcommand("faults", "List the fault catalogue (--fault NAME), one line each");
@@ -181,6 +192,8 @@ int main(int argc, char** argv) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
     copt.progress = !quiet;
+    copt.lockstep = lockstep;
+    copt.coverage = coverage;
     auto parse_fault = [](const std::string& name, const char* opt) {
       ppconv::hw::Fault f = ppconv::hw::FAULT_NONE;
       if (!name.empty() && !ppconv::hw::find_fault(name, &f)) {
@@ -192,12 +205,24 @@ int main(int argc, char** argv) {
     };
     copt.fault = parse_fault(fault_name, "--fault");
     if (*render) {
-      if (!fault_name.empty() && level != "cycle" && level != "tlm")
-        throw ppconv::InputError(fault_name, "--fault", "faults are injected into the model under test: --level cycle or tlm");
-      if (!waves.empty() && !level.empty() && level != "cycle")
-        throw ppconv::InputError(waves, "--waves", "waves come from the cycle level (--level cycle)");
+      if (!fault_name.empty() && level != "cycle" && level != "tlm" && level != "rtl")
+        throw ppconv::InputError(fault_name, "--fault",
+                                 "faults are injected into the model under test: --level cycle, tlm or rtl");
+      if (!waves.empty() && !level.empty() && level != "cycle" && level != "rtl")
+        throw ppconv::InputError(waves, "--waves", "waves come from the cycle or rtl level (--level cycle, --level rtl)");
+      if ((lockstep || !coverage.empty()) && level != "rtl")
+        throw ppconv::InputError(lockstep ? "--lockstep" : coverage, lockstep ? "--lockstep" : "--coverage",
+                                 "only the rtl level has it (--level rtl)");
+      if (level == "rtl" && !waves.empty() && (copt.waves.scopes.size() > 1 || !waves_window.empty()))
+        throw ppconv::InputError(waves, "--waves-scope",
+                                 "the rtl level dumps one scope (a Verilog hierarchy name) for the whole run; no "
+                                 "--waves-window");
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
       return cmd_render(scene, level, out, sets, threads, quiet, copt);
+    }
+    if (*rtl_configs) {
+      std::printf("%s", ppconv::rtl_config_list().c_str());
+      return 0;
     }
     if (*scenes) {
       for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, ppconv::builtin_description(s).c_str());

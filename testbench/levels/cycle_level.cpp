@@ -9,6 +9,9 @@
 #include "golden/error.h"
 #include "levels/host.h"
 #include "levels/levels.h"
+#include "levels/lockstep.h"
+#include "levels/rtl_select.h"
+#include "modules/rtl/rtl_configs.h"
 #include "modules/system.h"
 
 namespace ppconv {
@@ -52,7 +55,7 @@ class Monitor : public sc_core::sc_module {
 nlohmann::json resources(const System& sys) {
   const CoreParams& P = sys.core.params();
   uint64_t mults = 0, adders = 0, delay_bits = 0, delay_lines = 0, words = 0;
-  for (const auto& pp : sys.core.pipe)
+  for (const auto& pp : sys.cycle_core().pipe)
     for (int a = 0; a < 3; ++a) {
       const ConvolutionGroup& g = pp.group(Axis(a));
       // element widths: voxels into the i group, stage registers after it
@@ -114,7 +117,15 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     base_max = std::max({base_max, p->fz.base_w, p->fz.base_h});
     base_words = std::max(base_words, size_t(p->fz.base_w) * size_t(p->fz.base_h));
   }
-  if (base_max > params.base_max) {
+  RtlChoice rtl;
+  if (opt.core == "rtl") {
+    rtl = select_rtl_config(frames, base_max, opt.table.on);
+    params = rtl.params;
+    r.rtl_config = rtl.config->name;
+    if (!opt.waves.path.empty()) rtl_trace_ever_on();
+  } else if (opt.core != "cycle") {
+    throw std::logic_error("run_cycle_frames: unknown core " + opt.core);
+  } else if (base_max > params.base_max) {
     CoreRequest req;
     req.pipelines = params.Np;
     req.taps = params.M;
@@ -145,8 +156,14 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   copt.table = opt.table;
   // the registers only the tables and the waves read, when something reads them
   copt.table.observe = opt.table.observe || !opt.waves.path.empty() || bool(opt.on_elaborate);
-  System sys("top", params, size_t(p0.cfg.layout.bank_words()), base_words, copt);
+  System sys("top", params, size_t(p0.cfg.layout.bank_words()), base_words, copt,
+             rtl.config ? rtl.config->make : System::CoreFactory{});
   sys.clk_i(clk);
+  std::unique_ptr<LockStep> lockstep;
+  if (rtl.config && opt.lockstep) {
+    lockstep = std::make_unique<LockStep>("lockstep", sys, params, copt);
+    lockstep->clk(clk);
+  }
   {
     std::vector<uint16_t*> banks;
     for (auto& b : sys.bank) banks.push_back(&b.word(0));
@@ -165,7 +182,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       cf.volume = &p.volume;
       cf.fz = &p.fz;
       cf.kernel = p.cfg.kernel;
-      cf.fmt = p.cfg.fmt;
+      cf.fmt = params.fmt;  // the elaborated formats (at the rtl level, the configuration's F)
       cf.transfer = &p.transfer;
       cf.border = p.cfg.border;
       cf.Np = p.cfg.Np;
@@ -176,6 +193,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   std::unique_ptr<WaveProbe> probe;
   host.on_start = [&](int f) {
     mon.frame_start_edge = host.edge();
+    if (lockstep) lockstep->frame_start_edge = host.edge();
     if (probe) probe->sideband = SideBandDecoder(host.frames()[size_t(f)].program, params.Np);
     cosim = cosims[size_t(f)].get();
     mon.cosim = cosim;
@@ -187,7 +205,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   host.on_end = [&](int f) {
     CycleFrame& o = out[size_t(f)];
     const Host::Frame& hf = host.frames()[size_t(f)];
-    o.samples = sys.core.rendering.samples();
+    o.samples = sys.core.samples();
     if (cosim && !mon.mismatch && !cosim->end_frame(hf.baseplane, o.samples)) mon.mismatch = true;
     if (cosim && !cosim->errors().empty()) {
       o.mismatch = true;
@@ -195,14 +213,24 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     }
     mon.cosim = nullptr;
   };
-  if (!opt.waves.path.empty()) {
+  if (!opt.waves.path.empty() && !rtl.config) {
     probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
     probe->clk(clk);
   }
-  r.resources = resources(sys);
+  if (rtl.config)
+    r.resources = {{"source", "verilated configuration " + std::string(rtl.config->name)},
+                   {"verilog_parameters", rtl.config->gparams}, {"coverage", rtl.config->coverage}};
+  else
+    r.resources = resources(sys);
   if (opt.on_elaborate) opt.on_elaborate(sys, host);
-  const auto ts = std::chrono::steady_clock::now();
   const sc_core::sc_time cycle(p0.cfg.memory_cycle_ns, sc_core::SC_NS);
+  RtlModel* rtl_model = rtl.config ? dynamic_cast<RtlModel*>(&sys.core) : nullptr;
+  if (rtl_model && !opt.waves.path.empty()) {
+    // Verilator's own dump of the core (its scopes: top.core.rtl.ppconv_core...), from time 0
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    rtl_model->trace_open(opt.waves.path, opt.waves.scopes.empty() ? std::string() : opt.waves.scopes.front(), 0);
+  }
+  const auto ts = std::chrono::steady_clock::now();
   if (opt.progress && bound > 1000000) {
     // in tenths, so that a long frame says how far it is (sc_start continues where it stopped)
     long done = 0;
@@ -217,6 +245,22 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     sc_core::sc_start(cycle * double(bound + 1));
   }
   r.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+  if (rtl_model && !opt.waves.path.empty()) {
+    rtl_model->trace_close();
+    r.waves = opt.waves.path;
+  }
+  if (rtl.config && !opt.coverage.empty() && !rtl_coverage_write(opt.coverage))
+    throw InputError("--coverage", "coverage", std::string("configuration ") + rtl.config->name +
+                                                   " was built without coverage");
+  if (lockstep) {
+    r.lockstep_cycles = lockstep->compared_cycles;
+    if (lockstep->mismatch && !r.mismatch) {
+      r.mismatch = true;
+      r.first_mismatch = lockstep->first_mismatch;
+      for (auto& o : out)
+        if (!o.mismatch) { o.mismatch = true; o.first_mismatch = lockstep->first_mismatch; break; }
+    }
+  }
   for (size_t f = 0; f < frames.size(); ++f) {
     CycleFrame& o = out[f];
     const Host::Frame& hf = host.frames()[f];
@@ -286,6 +330,13 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
   r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
   r.extra["simulated_cycles_per_s"] = c.sim_s > 0 ? double(f.cycles) / c.sim_s : 0.0;
   r.extra["resources"] = c.resources;
+  if (!c.rtl_config.empty()) {
+    r.extra["rtl"] = {{"configuration", c.rtl_config},
+                      {"lockstep", opt.lockstep ? nlohmann::json{{"against", "the SystemC cycle core"},
+                                                                 {"compared_cycles", c.lockstep_cycles}}
+                                                : nlohmann::json("off")}};
+    if (!opt.coverage.empty()) r.extra["rtl"]["coverage"] = opt.coverage;
+  }
   if (opt.fault != FAULT_NONE) r.extra["fault"] = fault_name(opt.fault);
   if (!c.waves.empty())
     r.extra["waves"] = {{"dump", c.waves}, {"gtkw", c.gtkw}, {"signals", c.wave_signals},

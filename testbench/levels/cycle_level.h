@@ -27,6 +27,11 @@ class Host;
 namespace ppconv {
 
 struct CycleOptions {
+  // the core between the banks and the base-plane memory: "cycle" (the SystemC core) or "rtl"
+  // (the verilated Verilog core of the configuration that serves the scene, rtl_select.h)
+  std::string core = "cycle";
+  bool lockstep = false;     // rtl: the SystemC cycle core beside it, outputs compared every cycle
+  std::string coverage;      // rtl: write Verilator's line and toggle coverage here
   bool cross_check = true;
   long max_cycles = -1;  // stop early (tables); -1: until the frames are done
   hw::Fault fault = hw::FAULT_NONE;  // a fault of the catalogue in the core (--fault)
@@ -67,6 +72,8 @@ struct CycleResult {
   std::string waves, gtkw;  // the dump and its GTKWave save file, if waves were asked for
   uint64_t wave_signals = 0;
   nlohmann::json resources;  // counted from the elaborated modules
+  std::string rtl_config;    // rtl: the verilated configuration that ran
+  uint64_t lockstep_cycles = 0;  // rtl: cycles compared with the cycle core
 };
 
 // One frame, or several views of one volume back to back in one elaboration (the core built for

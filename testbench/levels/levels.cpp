@@ -11,7 +11,7 @@
 namespace ppconv {
 
 const std::vector<std::string>& available_levels() {
-  static const std::vector<std::string> levels = {"golden-float", "golden-fixed", "raycast", "tlm", "cycle"};
+  static const std::vector<std::string> levels = {"golden-float", "golden-fixed", "raycast", "tlm", "cycle", "rtl"};
   return levels;
 }
 
@@ -34,7 +34,13 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     t.fault = opt.cycle.fault;
     r = tlm_render_run(p, t);
   } else if (level == "cycle") {
-    r = cycle_render_run(p, opt.cycle);
+    CycleOptions c = opt.cycle;
+    c.core = "cycle";
+    r = cycle_render_run(p, c);
+  } else if (level == "rtl") {
+    CycleOptions c = opt.cycle;
+    c.core = "rtl";
+    r = cycle_render_run(p, c);
   } else {
     throw InputError("--level", "level", "unknown or unavailable level '" + level + "'");
   }

@@ -102,10 +102,10 @@ json measure_delays(std::array<int, 3> dims, int Np, Fault fault = FAULT_NONE) {
       if (start < 0) return;
       const long e0 = start + 1;  // the core's first edge of the frame
       const int Npp = sys.core.params().Np, M = sys.core.params().M;
-      lat_i = sys.core.pipe[0].group(kI).latency();
+      lat_i = sys.cycle_core().pipe[0].group(kI).latency();
       for (int q = 0; q < Npp; ++q)  // every pipeline: the wraps happen in the last ones
         for (int grp = kI; grp <= kJ; ++grp) {
-          const ConvolutionGroup& G = sys.core.pipe[size_t(q)].group(Axis(grp));
+          const ConvolutionGroup& G = sys.cycle_core().pipe[size_t(q)].group(Axis(grp));
           for (int s = 1; s < M; ++s) {
             const Tap& t = G.tap(s);
             if (!t.valid()) continue;
@@ -115,7 +115,7 @@ json measure_delays(std::array<int, 3> dims, int Np, Fault fault = FAULT_NONE) {
             (grp == kI ? taps_i : taps_j).see((pv + s) / Npp, G.tap_path(s) == TapPath::left_folded, c - arrival - s);
           }
         }
-      const auto& pp = sys.core.pipe[size_t(n)];
+      const auto& pp = sys.cycle_core().pipe[size_t(n)];
       j.see(pp.group(kJ).partial(0), pp.group(kJ).partial(1), c);
       k.see(pp.group(kK).partial(0), pp.group(kK).partial(1), c);
       // the folding delay: an impulse through the folding-delay registers (the own element's,

@@ -62,7 +62,7 @@ TableRun record_table_run(int cycles) {
     rec->on_cycle = [&run, &sys](long) {
       Snapshot s;
       for (int n = 0; n < 4; ++n) {
-        const ConvolutionGroup& g = sys.core.pipe[size_t(n)].group(kI);
+        const ConvolutionGroup& g = sys.cycle_core().pipe[size_t(n)].group(kI);
         s.D.push_back(g.own_delayed());
         s.P.push_back({g.partial(0), g.partial(1), g.partial(2)});
         s.A0.push_back(g.chain0());

@@ -74,7 +74,7 @@ void WaveProbe::tick() {
   const uint64_t c = cycle_++;
   if (!w_->active(c)) return;  // outside the window: O(1)
   const CoreParams& P = sys_.core.params();
-  const Core& core = sys_.core;
+  const Core& core = sys_.cycle_core();
   w_->set(clk_, int64_t(1));
   w_->set(start_, int64_t(sys_.frame_start.read()));
   w_->set(done_, int64_t(sys_.frame_done.read()));

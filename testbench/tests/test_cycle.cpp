@@ -245,12 +245,12 @@ TEST(Ring, LateralLinksBindOnlyTheTwoNeighbours) {
     o.max_cycles = 1;
     o.on_elaborate = [&](hw::System& sys, Host&) {
       for (int n = 0; n < 8; ++n) {
-        auto* right = sys.core.pipe[size_t(n)].from_right_i.get_interface();
-        auto* left = sys.core.pipe[size_t(n)].from_left_i.get_interface();
+        auto* right = sys.cycle_core().pipe[size_t(n)].from_right_i.get_interface();
+        auto* left = sys.cycle_core().pipe[size_t(n)].from_left_i.get_interface();
         int r = -1, l = -1;
         for (int m = 0; m < 8; ++m) {
-          if (right == &sys.core.lateral[size_t(m)]) r = m;
-          if (left == &sys.core.lateral[size_t(m)]) l = m;
+          if (right == &sys.cycle_core().lateral[size_t(m)]) r = m;
+          if (left == &sys.cycle_core().lateral[size_t(m)]) l = m;
         }
         links.push_back({r, l});
       }

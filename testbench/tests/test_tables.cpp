@@ -99,7 +99,7 @@ TEST(Table3, TheDelayLinesAreBuiltWithTheConfigurationsDepths) {
       o.cross_check = false;
       o.max_cycles = 1;
       o.on_elaborate = [&](hw::System& sys, Host&) {
-        const auto& pp = sys.core.pipe[0];
+        const auto& pp = sys.cycle_core().pipe[0];
         got = {{"j", pp.group(hw::kJ).stage_delay(0).capacity()},
                {"k", pp.group(hw::kK).stage_delay(0).capacity()},
                {"left", pp.group(hw::kI).stage(1).left_folding_delay().capacity()}};

@@ -1,0 +1,29 @@
+// ppconv — the format sets the Verilog core is built with (a description, no arithmetic): the
+// defaults, and a narrow set that truncates, wraps and keeps fewer bits everywhere, so that the
+// regression covers the other rounding and overflow modes. A scene selects the narrow set with the
+// same format.* keys (README "The rtl level").
+#pragma once
+#include <cstring>
+
+#include "modules/formats.h"
+
+namespace ppconv::hw {
+
+inline bool rtl_formats(const char* name, Formats& f) {
+  f = Formats{};
+  if (std::strcmp(name, "default") == 0) return true;
+  if (std::strcmp(name, "narrow") == 0) {
+    f.weight_frac_bits = 8;
+    f.phase_bits = 6;
+    f.guard_bits = 2;
+    f.lut_bits = 10;
+    f.color_bits = 12;
+    f.alpha_bits = 12;
+    f.rounding = Rounding::truncate;
+    f.saturate = false;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ppconv::hw
