@@ -203,11 +203,12 @@ module convolution_group #(
   endfunction
 
   // The last stage's output: R(sum, SHIFT), fitted to the stage register (or the voxel range).
+  localparam signed [ACC_W-1:0] ROUND_HALF = (ROUND_NEAREST != 0 && SHIFT > 0) ? (64'sd1 <<< (SHIFT - 1)) : 64'sd0;
   function signed [ACC_W-1:0] fit;
     input signed [ACC_W-1:0] sum;
     reg signed [ACC_W-1:0] r;
     begin
-      r = (sum + ((ROUND_NEAREST != 0 && SHIFT > 0) ? ({{(ACC_W-1){1'b0}}, 1'b1} <<< (SHIFT - 1)) : {ACC_W{1'b0}})) >>> SHIFT;
+      r = (sum + ROUND_HALF) >>> SHIFT;  // both signed: an arithmetic shift
       if (TABLE_MODE != 0) fit = sum;
       else if (AXIS == 2) fit = (r < 0) ? 0 : (r > (1 << VOXEL_W) - 1) ? (1 << VOXEL_W) - 1 : r;
       else if (sat_q) fit = (r > (1 <<< (STAGE_W - 1)) - 1) ? (1 <<< (STAGE_W - 1)) - 1
