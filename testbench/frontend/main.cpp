@@ -12,6 +12,7 @@
 #include "frontend/image_io.h"
 #include "frontend/render.h"
 #include "levels/rtl_select.h"
+#include "levels/vectors.h"
 #include "levels/tables.h"
 #include "modules/register_map.h"
 
@@ -135,6 +136,15 @@ int main(int argc, char** argv) {
                      "built with coverage, ppconv rtl-configs)");
   auto* rtl_configs = app.add_subcommand("rtl-configs", "List the Verilog core's configurations this build verilated");
 
+  auto* vectors = app.add_subcommand("vectors", "Write a vector folder of the Verilog core's ports for SCENE (one "
+                                                "frame at the rtl level, lock-step and cross-check on), or --check one");
+  std::string vscene, vout, vcheck;
+  std::vector<std::string> vsets;
+  vectors->add_option("SCENE", vscene, "scene file (TOML) or builtin:NAME");
+  vectors->add_option("--out", vout, "the folder to write (created if missing)");
+  vectors->add_option("--set", vsets, "override a scene key: section.key=value (repeatable)");
+  vectors->add_option("--check", vcheck, "replay this folder on the verilated core and compare every cycle");
+
   auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
   auto* faults = app.add_subcommand("faults", "List the fault catalogue (--fault NAME), one line each");
 
@@ -219,6 +229,25 @@ int main(int argc, char** argv) {
                                  "--waves-window");
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
       return cmd_render(scene, level, out, sets, threads, quiet, copt);
+    }
+    if (*vectors) {
+      if (!vcheck.empty()) {
+        if (!vscene.empty() || !vout.empty() || !vsets.empty())
+          throw ppconv::InputError(vcheck, "--check", "takes the folder only (no SCENE, --out or --set)");
+        const std::string m = ppconv::check_vectors(vcheck);
+        if (!m.empty()) {
+          std::printf("FAIL: %s: %s\n", vcheck.c_str(), m.c_str());
+          return 1;
+        }
+        std::printf("PASS: %s: the verilated core reproduces every cycle\n", vcheck.c_str());
+        return 0;
+      }
+      if (vscene.empty() || vout.empty()) throw ppconv::InputError("vectors", "SCENE", "needs SCENE and --out DIR (or --check DIR)");
+      const ppconv::Prepared p = ppconv::prepare(ppconv::load_scene(vscene, vsets));
+      const nlohmann::json j = ppconv::write_vectors(p, vout);
+      std::printf("%s: %s, %s cycles, configuration %s\n", vout.c_str(), vscene.c_str(),
+                  j["cycles"].dump().c_str(), j["configuration"].get<std::string>().c_str());
+      return 0;
     }
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());
