@@ -7,6 +7,7 @@
 #   blocks  the core's blocks on their own (address datapath, shear DDA, weight ROM, driver)
 #   cycle   the cycle level (tables, bit-exactness, timing, faults)
 #   cli     the command line, end to end (scripts/test-cli.sh)
+#   rtl     the Verilog core: verilated (lock-step, cross-check, faults, vectors), linted, under Icarus
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -32,6 +33,7 @@ ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
 ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
+ppconv_test(ppconv_rtl_tests rtl 900 test_rtl.cpp)
 
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
