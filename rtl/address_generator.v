@@ -8,6 +8,7 @@
 // (mod X_p) and the i term step by N_p a cycle (and by the wrap constants where virtual i wraps
 // round the row); the row term steps once a row and once a slice; the rotation moves by 1 a row
 // and ADDR_JUMP a slice.
+`include "ppconv_faults.vh"
 module address_generator #(
   parameter integer N_P = 4,
   parameter integer BANK_ADDR_W = 16
@@ -23,7 +24,6 @@ module address_generator #(
   input  wire [63:0]     addr_base0_i,
   output reg [N_P*32-1:0] bank_req_o  // per bank {valid, word}
 );
-`include "ppconv_faults.vh"
 
   localparam integer LOG2_N_P = $clog2(N_P);
 
@@ -57,7 +57,7 @@ module address_generator #(
   wire signed [31:0] s_ext_i = ext_i_i[31:0], s_xp = skew_mod_i[31:0], s_ci = addr_ci_i[31:0];
   wire signed [31:0] s_ci_wrap = s_d * $signed(addr_ci_wrap_i[31:0]);
   wire signed [31:0] s_ms_wrap = s_d * $signed(addr_ms_wrap_i[31:0]);
-  wire skew = fault_i == FAULT_SKEW;
+  wire skew = fault_i == `FAULT_SKEW;
   wire s_wrap = $signed(addr_vi0_i[31:0]) == 0;
   wire signed [31:0] s_vi0 = !skew ? addr_vi0_i[31:0] : s_wrap ? s_ext_i - 1 : $signed(addr_vi0_i[31:0]) - 1;
   wire signed [31:0] s_ci0 = !skew ? addr_ci0_i[31:0]

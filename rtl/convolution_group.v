@@ -9,6 +9,8 @@
 // (the k-group: to the voxel range). The weights come from the weight ROM (Lagrange up to M = 3,
 // the box for any M), computed at elaboration by the functions below from the weights' exact
 // fractions. The group latches its frame's configuration at start_i.
+`include "ppconv_element.vh"
+`include "ppconv_faults.vh"
 module convolution_group #(
   parameter integer AXIS = 0,          // 0 i, 1 j, 2 k
   parameter integer N_P = 4,
@@ -45,8 +47,6 @@ module convolution_group #(
   output wire [63:0]     out_v_o, out_t_o, out_s_o, out_f_o,  // the output register W{M-1}-c
   output wire [63:0]     next_v_o, next_t_o, next_s_o, next_f_o  // what it takes at this edge (the step)
 );
-`include "ppconv_element.vh"
-`include "ppconv_faults.vh"
 
   localparam integer PH = 1 << PHASE_W;
   localparam integer BELOW = (M - 1) / 2;
@@ -72,7 +72,7 @@ module convolution_group #(
     end
   endfunction
   function integer lag_e;
-    input integer dummy;
+    input integer unused_arg;
     begin
       lag_e = (M == 1) ? 0 : (M == 2) ? PHASE_W : 2 * PHASE_W + 3;
     end
@@ -81,20 +81,20 @@ module convolution_group #(
     input integer ph;
     input integer l;
     input integer trunc;
-    reg signed [63:0] x;
-    integer e;
+    reg signed [63:0] num;
+    integer ex;
     begin
-      e = lag_e(0);
-      x = lag_n(ph, l) <<< WEIGHT_FRAC;
-      if (e == 0) lag_r = x;
-      else if (trunc != 0) lag_r = x >>> e;
-      else lag_r = (x + (64'sd1 <<< (e - 1))) >>> e;
+      ex = lag_e(0);
+      num = lag_n(ph, l) <<< WEIGHT_FRAC;
+      if (ex == 0) lag_r = num;
+      else if (trunc != 0) lag_r = num >>> ex;
+      else lag_r = (num + (64'sd1 <<< (ex - 1))) >>> ex;
     end
   endfunction
   function signed [63:0] abs64;
-    input signed [63:0] x;
+    input signed [63:0] val;
     begin
-      abs64 = (x < 0) ? -x : x;
+      abs64 = (val < 0) ? -val : val;
     end
   endfunction
   function signed [63:0] lag_w;
@@ -160,21 +160,21 @@ module convolution_group #(
       neg_q <= mirrored_i;
       n_axis_q <= n_axis_i;
       k_phase_q <= k_phase_i;
-      own_len_q <= (fault_i == FAULT_FOLDING_LONG) ? 2 * FOLDS : (fault_i == FAULT_FOLDING_SHORT) ? 0 : FOLDS;
-      left_len_q <= row_i + ((fault_i == FAULT_LEFT_FOLDING_LONG) ? 32'd1 : 32'd0)
-                          - ((fault_i == FAULT_LEFT_FOLDING_SHORT) ? 32'd1 : 32'd0);
+      own_len_q <= (fault_i == `FAULT_FOLDING_LONG) ? 2 * FOLDS : (fault_i == `FAULT_FOLDING_SHORT) ? 0 : FOLDS;
+      left_len_q <= row_i + ((fault_i == `FAULT_LEFT_FOLDING_LONG) ? 32'd1 : 32'd0)
+                          - ((fault_i == `FAULT_LEFT_FOLDING_SHORT) ? 32'd1 : 32'd0);
       if (AXIS == 1)
-        period_q <= row_i + ((fault_i == FAULT_J_DELAY_LONG) ? 32'd1 : 32'd0) - ((fault_i == FAULT_J_DELAY_SHORT) ? 32'd1 : 32'd0);
+        period_q <= row_i + ((fault_i == `FAULT_J_DELAY_LONG) ? 32'd1 : 32'd0) - ((fault_i == `FAULT_J_DELAY_SHORT) ? 32'd1 : 32'd0);
       else if (AXIS == 2)
-        period_q <= slice_i + ((fault_i == FAULT_K_DELAY_LONG) ? 32'd1 : 32'd0) - ((fault_i == FAULT_K_DELAY_SHORT) ? 32'd1 : 32'd0);
+        period_q <= slice_i + ((fault_i == `FAULT_K_DELAY_LONG) ? 32'd1 : 32'd0) - ((fault_i == `FAULT_K_DELAY_SHORT) ? 32'd1 : 32'd0);
       else
         period_q <= 32'd0;
       ext_q <= ext_i_i;
       pos_q <= pos_w;
-      sat_q <= (SATURATE != 0) && (fault_i != FAULT_SATURATION_OFF);
-      swap_q <= fault_i == FAULT_SELECTORS_SWAPPED;
+      sat_q <= (SATURATE != 0) && (fault_i != `FAULT_SATURATION_OFF);
+      swap_q <= fault_i == `FAULT_SELECTORS_SWAPPED;
       box_q_sel <= weight_mode_i == 2'd1;
-      trunc_q <= fault_i == FAULT_WEIGHTS_TRUNCATED;
+      trunc_q <= fault_i == `FAULT_WEIGHTS_TRUNCATED;
     end
   end
 
@@ -229,7 +229,7 @@ module convolution_group #(
       always @(posedge clk_i) begin
         if (start_i) begin
           for (x = 1; x <= OWN_N; x = x + 1) begin
-            v_q[x] <= 64'd0; t_q[x] <= 64'd0; s_q[x] <= 64'd0; f_q[x] <= F_RESET;
+            v_q[x] <= 64'd0; t_q[x] <= 64'd0; s_q[x] <= 64'd0; f_q[x] <= `F_RESET;
           end
         end else if (en_i) begin
           v_q[1] <= own_v_i; t_q[1] <= own_t_i; s_q[1] <= own_s_i; f_q[1] <= own_f_i;
@@ -273,17 +273,17 @@ module convolution_group #(
     if (AXIS == 1) begin
       // the j-slot (and its slice) the shear block gave the own element's row; the chain's i-slot
       // comes from the tap of the slot's own slice, real row max(sj, 0): stage ts
-      c0_s[63:48] = f_k(own_d_s) + ((fl0 & F_JNEXT) != 0 ? 16'sd1 : 16'sd0);
+      c0_s[63:48] = f_k(own_d_s) + ((fl0 & `F_JNEXT) != 0 ? 16'sd1 : 16'sd0);
       l0 = ((f_sj(own_d_t) > 0) ? f_sj(own_d_t) : 0) - f_sj(own_d_t) + BELOW;
       c0_f[15:8] = neg_q ? M - 1 - l0 : l0;
-      c0_f[7:0] = (fl0 & ~(F_JNEXT | F_EJ)) | (((fl0 & F_EJ) != 0 && (fl0 & F_LIVE) != 0) ? F_EJ : 8'd0);
+      c0_f[7:0] = (fl0 & ~(`F_JNEXT | `F_EJ)) | (((fl0 & `F_EJ) != 0 && (fl0 & `F_LIVE) != 0) ? `F_EJ : 8'd0);
     end else if (AXIS == 2) begin
       // the k-slot: the chain started on slice kk serves slice kk + below
       sk0 = $signed({own_d_s[63], own_d_s[63:48]}) + BELOW;
       c0_s[63:48] = sk0[15:0];
-      c0_f[7:0] = (fl0 & ~F_EK) | (((fl0 & F_LIVE) != 0 && sk0 >= 0 && sk0 < $signed({1'b0, n_axis_q[15:0]})) ? F_EK : 8'd0);
+      c0_f[7:0] = (fl0 & ~`F_EK) | (((fl0 & `F_LIVE) != 0 && sk0 >= 0 && sk0 < $signed({1'b0, n_axis_q[15:0]})) ? `F_EK : 8'd0);
     end else begin
-      c0_f[7:0] = (fl0 & ~F_EI) | (((fl0 & F_EI) != 0 && (fl0 & F_LIVE) != 0) ? F_EI : 8'd0);
+      c0_f[7:0] = (fl0 & ~`F_EI) | (((fl0 & `F_EI) != 0 && (fl0 & `F_LIVE) != 0) ? `F_EI : 8'd0);
     end
     c0_v = weight(AXIS == 0 ? f_si(c0_t) : AXIS == 1 ? f_sj(c0_t) : f_k(c0_s),
                   AXIS == 0 ? f_pi(c0_s) : AXIS == 1 ? f_pj(c0_s) : k_phase_q[15:0],
@@ -293,7 +293,7 @@ module convolution_group #(
   end
   always @(posedge clk_i) begin
     if (start_i) begin
-      W0_c_v_q <= 64'd0; W0_c_t_q <= 64'd0; W0_c_s_q <= 64'd0; W0_c_f_q <= F_RESET;
+      W0_c_v_q <= 64'd0; W0_c_t_q <= 64'd0; W0_c_s_q <= 64'd0; W0_c_f_q <= `F_RESET;
     end else if (en_i) begin
       W0_c_v_q <= $signed(c0_v);
       W0_c_t_q <= c0_t;
@@ -316,14 +316,23 @@ module convolution_group #(
         assign c_t = p_t[(s-1)*64 +: 64];
         assign c_s = p_s[(s-1)*64 +: 64];
         assign c_f = p_f[(s-1)*64 +: 64];
-      end else begin : delay  // the j-delay or the k-delay
+      end else if (AXIS == 1) begin : j_delay  // the row period (Table 3: V/N_p)
         delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
                                                       .in_i(p_v[(s-1)*64 +: 64]), .out_o(c_v));
         delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
                                                       .in_i(p_t[(s-1)*64 +: 64]), .out_o(c_t));
         delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) ds (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
                                                       .in_i(p_s[(s-1)*64 +: 64]), .out_o(c_s));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP), .RESET(F_RESET)) df (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
+        delay_line #(.WIDTH(64), .CAP(DELAY_CAP), .RESET(`F_RESET)) df (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
+                                                      .len_i(period_q), .in_i(p_f[(s-1)*64 +: 64]), .out_o(c_f));
+      end else begin : k_delay  // the slice period (Table 3: V^2/N_p)
+        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
+                                                      .in_i(p_v[(s-1)*64 +: 64]), .out_o(c_v));
+        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
+                                                      .in_i(p_t[(s-1)*64 +: 64]), .out_o(c_t));
+        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) ds (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
+                                                      .in_i(p_s[(s-1)*64 +: 64]), .out_o(c_s));
+        delay_line #(.WIDTH(64), .CAP(DELAY_CAP), .RESET(`F_RESET)) df (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
                                                       .len_i(period_q), .in_i(p_f[(s-1)*64 +: 64]), .out_o(c_f));
       end
 
@@ -332,12 +341,14 @@ module convolution_group #(
       wire [63:0] lat_t = chain_t_i[(s-1)*64 +: 64];
       wire [63:0] lat_f = chain_f_i[(s-1)*64 +: 64];
       wire [63:0] left_v, left_t, left_f;
-      delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
-                                                   .in_i(lat_v), .out_o(left_v));
-      delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
-                                                   .in_i(lat_t), .out_o(left_t));
-      delay_line #(.WIDTH(64), .CAP(LEFT_CAP), .RESET(F_RESET)) lf (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
-                                                   .len_i(left_len_q), .in_i(lat_f), .out_o(left_f));
+      if (1) begin : left_folding_delay  // Table 3: V/N_p
+        delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
+                                                     .in_i(lat_v), .out_o(left_v));
+        delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
+                                                     .in_i(lat_t), .out_o(left_t));
+        delay_line #(.WIDTH(64), .CAP(LEFT_CAP), .RESET(`F_RESET)) lf (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
+                                                     .len_i(left_len_q), .in_i(lat_f), .out_o(left_f));
+      end
       // fold(x) = L_s(t - x) and left(x) = (after the left-folding delay)(t - x), x = 0 .. A
       reg [63:0] fv_q [1:FOLDS], ft_q [1:FOLDS], ff_q [1:FOLDS];
       reg [63:0] lv_q [1:FOLDS], lt_q [1:FOLDS], lf_q [1:FOLDS];
@@ -345,8 +356,8 @@ module convolution_group #(
       always @(posedge clk_i) begin
         if (start_i) begin
           for (x = 1; x <= FOLDS; x = x + 1) begin
-            fv_q[x] <= 64'd0; ft_q[x] <= 64'd0; ff_q[x] <= F_RESET;
-            lv_q[x] <= 64'd0; lt_q[x] <= 64'd0; lf_q[x] <= F_RESET;
+            fv_q[x] <= 64'd0; ft_q[x] <= 64'd0; ff_q[x] <= `F_RESET;
+            lv_q[x] <= 64'd0; lt_q[x] <= 64'd0; lf_q[x] <= `F_RESET;
           end
         end else if (en_i) begin
           for (x = 1; x <= FOLDS; x = x + 1) begin
@@ -381,10 +392,10 @@ module convolution_group #(
         if (AXIS == 1 && f_ts(c_f) == s) begin
           n_t[63:48] = tap_t[63:48];  // si
           n_t[31:16] = tap_t[31:16];  // u
-          n_f[7:0] = (c_f[7:0] & ~F_EI) | (tap_f[7:0] & F_EI);
+          n_f[7:0] = (c_f[7:0] & ~`F_EI) | (tap_f[7:0] & `F_EI);
         end else if (AXIS == 2 && s == BELOW) begin
           n_t = tap_t;                // si, sj, u, w
-          n_f[7:0] = (c_f[7:0] & ~(F_EI | F_EJ)) | (tap_f[7:0] & (F_EI | F_EJ));
+          n_f[7:0] = (c_f[7:0] & ~(`F_EI | `F_EJ)) | (tap_f[7:0] & (`F_EI | `F_EJ));
         end
         n_v = $signed(c_v[ACC_W-1:0])
               + weight(AXIS == 0 ? f_si(c_t) : AXIS == 1 ? f_sj(c_t) : f_k(c_s),
@@ -396,7 +407,7 @@ module convolution_group #(
       reg [63:0] W_c_v_q, W_c_t_q, W_c_s_q, W_c_f_q;  // W{s}-c
       always @(posedge clk_i) begin
         if (start_i) begin
-          W_c_v_q <= 64'd0; W_c_t_q <= 64'd0; W_c_s_q <= 64'd0; W_c_f_q <= F_RESET;
+          W_c_v_q <= 64'd0; W_c_t_q <= 64'd0; W_c_s_q <= 64'd0; W_c_f_q <= `F_RESET;
         end else if (en_i) begin
           W_c_v_q <= $signed(n_v);
           W_c_t_q <= n_t;

@@ -4,6 +4,8 @@
 // block that gives each voxel its resampling position. The direction selector takes the lateral
 // input from the right neighbour, or from the left one for views traversed in reverse (ORDER).
 // The group boundaries are registers: k takes j's output of the last cycle, j takes i's.
+`include "ppconv_element.vh"
+`include "ppconv_regs.vh"
 module convolution_pipeline #(
   parameter integer N_P = 4,
   parameter integer M = 3,
@@ -40,14 +42,12 @@ module convolution_pipeline #(
   output reg  [3*M*64-1:0] lateral_v_o, lateral_t_o, lateral_f_o,           // group a's M taps at a*M
   output reg  [63:0]      sample_v_o, sample_t_o, sample_s_o, sample_f_o    // to the deskew
 );
-`include "ppconv_element.vh"
-`include "ppconv_regs.vh"
 
   wire en = rst_ni;
   wire start = frame_start_i && rst_ni;
-  wire [63:0] fault_r = regs_i[REG_FAULT*64 +: 64];
+  wire [63:0] fault_r = regs_i[`REG_FAULT*64 +: 64];
   wire [7:0] fault = fault_r[7:0];
-  wire [63:0] order_r = regs_i[REG_ORDER*64 +: 64];
+  wire [63:0] order_r = regs_i[`REG_ORDER*64 +: 64];
   wire mirrored = order_r[0];
 
   // ---- the frame's first voxel arrives two edges after frame start (the address generator asks
@@ -76,19 +76,19 @@ module convolution_pipeline #(
     .clk_i(clk_i), .en_i(en), .start_i(start), .step_i(run), .pipe_i(pipe_i),
     .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i), .reg_wdata_i(reg_wdata_i),
     .mirrored_i(mirrored), .fault_i(fault),
-    .ext_i_i(regs_i[REG_EXT_I*64 +: 64]), .ext_j_i(regs_i[REG_EXT_J*64 +: 64]), .ext_k_i(regs_i[REG_EXT_K*64 +: 64]),
-    .n_k_i(regs_i[REG_N_K*64 +: 64]), .slot_lo_i(regs_i[REG_SLOT_LO*64 +: 64]),
-    .slot_hi_i_i(regs_i[REG_SLOT_HI_I*64 +: 64]), .slot_hi_j_i(regs_i[REG_SLOT_HI_J*64 +: 64]),
-    .row_cycles_i(regs_i[REG_ROW_CYCLES*64 +: 64]), .slice_cycles_i(regs_i[REG_SLICE_CYCLES*64 +: 64]),
-    .start_k_i(regs_i[REG_START_K*64 +: 64]), .start_row_i(regs_i[REG_START_ROW*64 +: 64]),
-    .start_rot_i(regs_i[REG_START_ROT*64 +: 64]), .preamble_i(regs_i[REG_PREAMBLE*64 +: 64]),
-    .addr_jump_i(regs_i[REG_ADDR_JUMP*64 +: 64]), .base_w_i(regs_i[REG_BASE_W*64 +: 64]),
-    .base_h_i(regs_i[REG_BASE_H*64 +: 64]),
+    .ext_i_i(regs_i[`REG_EXT_I*64 +: 64]), .ext_j_i(regs_i[`REG_EXT_J*64 +: 64]), .ext_k_i(regs_i[`REG_EXT_K*64 +: 64]),
+    .n_k_i(regs_i[`REG_N_K*64 +: 64]), .slot_lo_i(regs_i[`REG_SLOT_LO*64 +: 64]),
+    .slot_hi_i_i(regs_i[`REG_SLOT_HI_I*64 +: 64]), .slot_hi_j_i(regs_i[`REG_SLOT_HI_J*64 +: 64]),
+    .row_cycles_i(regs_i[`REG_ROW_CYCLES*64 +: 64]), .slice_cycles_i(regs_i[`REG_SLICE_CYCLES*64 +: 64]),
+    .start_k_i(regs_i[`REG_START_K*64 +: 64]), .start_row_i(regs_i[`REG_START_ROW*64 +: 64]),
+    .start_rot_i(regs_i[`REG_START_ROT*64 +: 64]), .preamble_i(regs_i[`REG_PREAMBLE*64 +: 64]),
+    .addr_jump_i(regs_i[`REG_ADDR_JUMP*64 +: 64]), .base_w_i(regs_i[`REG_BASE_W*64 +: 64]),
+    .base_h_i(regs_i[`REG_BASE_H*64 +: 64]),
     .t_o(sh_t), .s_o(sh_s), .f_o(sh_f), .read_o(sh_read));
   wire [63:0] own_v = (run && sh_read) ? {{(64-VOXEL_W){1'b0}}, voxel_i} : 64'd0;
   wire [63:0] own_t = run ? sh_t : 64'd0;
   wire [63:0] own_s = run ? sh_s : 64'd0;
-  wire [63:0] own_f = !run ? F_RESET : (SIDE_BAND != 0) ? sh_f : {32'hFFFF_FFFF, sh_f[31:0]};
+  wire [63:0] own_f = !run ? `F_RESET : (SIDE_BAND != 0) ? sh_f : {32'hFFFF_FFFF, sh_f[31:0]};
 
   // ---- the direction selector
   wire [3*M*64-1:0] in_v = reverse_q ? from_left_v_i : from_right_v_i;
@@ -98,10 +98,10 @@ module convolution_pipeline #(
   // ---- the three groups
   wire [63:0] i_v, i_t, i_s, i_f, j_v, j_t, j_s, j_f, k_v, k_t, k_s, k_f;
   wire [63:0] i_nv, i_nt, i_ns, i_nf, j_nv, j_nt, j_ns, j_nf, k_nv, k_nt, k_ns, k_nf;
-  wire [63:0] n_i = regs_i[REG_N_I*64 +: 64], n_j = regs_i[REG_N_J*64 +: 64], n_k = regs_i[REG_N_K*64 +: 64];
-  wire [63:0] ext_i = regs_i[REG_EXT_I*64 +: 64], kph = regs_i[REG_K_PHASE*64 +: 64];
-  wire [63:0] row = regs_i[REG_ROW_CYCLES*64 +: 64], slice = regs_i[REG_SLICE_CYCLES*64 +: 64];
-  wire [63:0] wmode = regs_i[REG_WEIGHT_MODE*64 +: 64];
+  wire [63:0] n_i = regs_i[`REG_N_I*64 +: 64], n_j = regs_i[`REG_N_J*64 +: 64], n_k = regs_i[`REG_N_K*64 +: 64];
+  wire [63:0] ext_i = regs_i[`REG_EXT_I*64 +: 64], kph = regs_i[`REG_K_PHASE*64 +: 64];
+  wire [63:0] row = regs_i[`REG_ROW_CYCLES*64 +: 64], slice = regs_i[`REG_SLICE_CYCLES*64 +: 64];
+  wire [63:0] wmode = regs_i[`REG_WEIGHT_MODE*64 +: 64];
   convolution_group #(.AXIS(0), .N_P(N_P), .M(M), .FOLDS(FOLDS), .ACC_W(ACC_W), .STAGE_W(STAGE_W), .VOXEL_W(VOXEL_W),
     .WEIGHT_W(WEIGHT_W), .WEIGHT_FRAC(WEIGHT_FRAC), .GUARD_W(GUARD_W), .PHASE_W(PHASE_W),
     .ROUND_NEAREST(ROUND_NEAREST), .SATURATE(SATURATE), .DELAY_CAP(1), .LEFT_CAP(LEFT_FOLDING_CAP),
@@ -159,11 +159,11 @@ module convolution_pipeline #(
   initial begin
     lateral_v_o = {3*M*64{1'b0}};
     lateral_t_o = {3*M*64{1'b0}};
-    for (x = 0; x < 3 * M; x = x + 1) lateral_f_o[x*64 +: 64] = F_RESET;
+    for (x = 0; x < 3 * M; x = x + 1) lateral_f_o[x*64 +: 64] = `F_RESET;
     sample_v_o = 64'd0;
     sample_t_o = 64'd0;
     sample_s_o = 64'd0;
-    sample_f_o = F_RESET;
+    sample_f_o = `F_RESET;
   end
   always @(posedge clk_i) begin
     if (en) begin

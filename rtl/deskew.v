@@ -3,6 +3,8 @@
 // of its slot, i mod N_p, so that rendering pipeline n always composites the rays of slots
 // n, n + N_p, ... (one register). A sample is enabled when its slot is enabled along i and j and
 // its k-slot lies in the volume. last_o marks the cycle the chains of the frame's last read pass.
+`include "ppconv_element.vh"
+`include "ppconv_faults.vh"
 module deskew #(
   parameter integer N_P = 4,
   parameter integer SLOT_W = 10,
@@ -17,14 +19,12 @@ module deskew #(
   output reg  [N_P*(1+3*SLOT_W+2*RAY_W+VOXEL_W)-1:0] smp_o,                  // by rendering pipeline
   output reg                 last_o
 );
-`include "ppconv_element.vh"
-`include "ppconv_faults.vh"
 
   localparam integer SMP_W = 1 + 3 * SLOT_W + 2 * RAY_W + VOXEL_W;
   localparam integer LOG2_N_P = (N_P <= 1) ? 1 : $clog2(N_P);
 
   reg shift_q, seen_last_q;
-  wire c_shift = frame_start_i ? (fault_i == FAULT_DESKEW_LANE) : shift_q;
+  wire c_shift = frame_start_i ? (fault_i == `FAULT_DESKEW_LANE) : shift_q;
   wire c_seen = frame_start_i ? 1'b0 : seen_last_q;
 
   reg [N_P*SMP_W-1:0] smp_w;
@@ -41,8 +41,8 @@ module deskew #(
     lane = 32'd0;
     for (n = 0; n < N_P; n = n + 1) begin
       fl = sample_f_i[n*64 +: 8];
-      if ((fl & F_LAST) != 0 && (fl & F_LIVE) != 0 && !c_seen) last_w = 1'b1;
-      if ((fl & (F_LIVE | F_EI | F_EJ | F_EK)) == (F_LIVE | F_EI | F_EJ | F_EK)) begin
+      if ((fl & `F_LAST) != 0 && (fl & `F_LIVE) != 0 && !c_seen) last_w = 1'b1;
+      if ((fl & (`F_LIVE | `F_EI | `F_EJ | `F_EK)) == (`F_LIVE | `F_EI | `F_EJ | `F_EK)) begin
         // distinct slots of one row: distinct lanes (a later pipeline wins a collision)
         si = sample_t_i[n*64 + 48 +: 16];
         lane = (N_P == 1) ? 32'd0 : {16'd0, si + (c_shift ? 16'd1 : 16'd0)} & (N_P - 1);

@@ -6,6 +6,7 @@
 // one packed port of N_P lanes, lane n at [n W +: W] (ARCHITECTURE.md "Ports"). The parameters are
 // the elaboration parameters of modules/core_params.h (hw::verilog_parameters gives them as -G
 // options); everything that changes with the view is a register.
+`include "ppconv_regs.vh"
 module ppconv_core #(
   parameter integer N_P = 4,
   parameter integer LOG2_N_P = 2,
@@ -52,7 +53,6 @@ module ppconv_core #(
   output wire [N_P*(1+BP_ADDR_W+ACC_A_W+3*ACC_C_W)-1:0] bp_wreq_o,  // {we, address, a, r, g, b}
   output wire [N_P*(1+3*SLOT_W+2*RAY_W+VOXEL_W)-1:0] smp_o          // {valid, i, j, k, u, w, s}: the sample trace
 );
-`include "ppconv_regs.vh"
 
   localparam integer SUM_W = ((STAGE_W > VOXEL_W + 1) ? STAGE_W : VOXEL_W + 1) + WEIGHT_W + $clog2(M + 1) + 2;
   localparam integer ACC_W = TABLE_MODE ? 64 : SUM_W;  // partial sums
@@ -62,21 +62,21 @@ module ppconv_core #(
   wire [34*64-1:0] regs;
   register_file registers (.clk_i(clk_i), .rst_ni(rst_ni), .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i),
                            .reg_wdata_i(reg_wdata_i), .regs_o(regs));
-  wire [63:0] fault_r = regs[REG_FAULT*64 +: 64];
-  wire [63:0] order_r = regs[REG_ORDER*64 +: 64];
+  wire [63:0] fault_r = regs[`REG_FAULT*64 +: 64];
+  wire [63:0] order_r = regs[`REG_ORDER*64 +: 64];
 
   // ---- the address generator
   address_generator #(.N_P(N_P), .BANK_ADDR_W(BANK_ADDR_W)) address_gen (
     .clk_i(clk_i), .rst_ni(rst_ni), .frame_start_i(frame_start_i), .fault_i(fault_r[7:0]), .mirrored_i(order_r[0]),
-    .ext_i_i(regs[REG_EXT_I*64 +: 64]), .ext_j_i(regs[REG_EXT_J*64 +: 64]), .ext_k_i(regs[REG_EXT_K*64 +: 64]),
-    .row_cycles_i(regs[REG_ROW_CYCLES*64 +: 64]), .slice_cycles_i(regs[REG_SLICE_CYCLES*64 +: 64]),
-    .preamble_i(regs[REG_PREAMBLE*64 +: 64]), .skew_mod_i(regs[REG_SKEW_MOD*64 +: 64]),
-    .addr_ci_i(regs[REG_ADDR_CI*64 +: 64]), .addr_ci_wrap_i(regs[REG_ADDR_CI_WRAP*64 +: 64]),
-    .addr_ms_wrap_i(regs[REG_ADDR_MS_WRAP*64 +: 64]), .addr_row_base_i(regs[REG_ADDR_ROW_BASE*64 +: 64]),
-    .addr_slice_base_i(regs[REG_ADDR_SLICE_BASE*64 +: 64]), .addr_slice_ci_i(regs[REG_ADDR_SLICE_CI*64 +: 64]),
-    .addr_slice_ms_i(regs[REG_ADDR_SLICE_MS*64 +: 64]), .addr_jump_i(regs[REG_ADDR_JUMP*64 +: 64]),
-    .addr_vi0_i(regs[REG_ADDR_VI0*64 +: 64]), .addr_ci0_i(regs[REG_ADDR_CI0*64 +: 64]),
-    .addr_ms0_i(regs[REG_ADDR_MS0*64 +: 64]), .addr_base0_i(regs[REG_ADDR_BASE0*64 +: 64]),
+    .ext_i_i(regs[`REG_EXT_I*64 +: 64]), .ext_j_i(regs[`REG_EXT_J*64 +: 64]), .ext_k_i(regs[`REG_EXT_K*64 +: 64]),
+    .row_cycles_i(regs[`REG_ROW_CYCLES*64 +: 64]), .slice_cycles_i(regs[`REG_SLICE_CYCLES*64 +: 64]),
+    .preamble_i(regs[`REG_PREAMBLE*64 +: 64]), .skew_mod_i(regs[`REG_SKEW_MOD*64 +: 64]),
+    .addr_ci_i(regs[`REG_ADDR_CI*64 +: 64]), .addr_ci_wrap_i(regs[`REG_ADDR_CI_WRAP*64 +: 64]),
+    .addr_ms_wrap_i(regs[`REG_ADDR_MS_WRAP*64 +: 64]), .addr_row_base_i(regs[`REG_ADDR_ROW_BASE*64 +: 64]),
+    .addr_slice_base_i(regs[`REG_ADDR_SLICE_BASE*64 +: 64]), .addr_slice_ci_i(regs[`REG_ADDR_SLICE_CI*64 +: 64]),
+    .addr_slice_ms_i(regs[`REG_ADDR_SLICE_MS*64 +: 64]), .addr_jump_i(regs[`REG_ADDR_JUMP*64 +: 64]),
+    .addr_vi0_i(regs[`REG_ADDR_VI0*64 +: 64]), .addr_ci0_i(regs[`REG_ADDR_CI0*64 +: 64]),
+    .addr_ms0_i(regs[`REG_ADDR_MS0*64 +: 64]), .addr_base0_i(regs[`REG_ADDR_BASE0*64 +: 64]),
     .bank_req_o(bank_req_o));
 
   // ---- the convolution pipelines on their ring: pipeline n takes its right neighbour's link
@@ -120,7 +120,7 @@ module ppconv_core #(
     .LUT_W(LUT_W), .ACC_A_W(ACC_A_W), .ACC_C_W(ACC_C_W), .BP_ADDR_W(BP_ADDR_W), .ROUND_NEAREST(ROUND_NEAREST),
     .COMPOSITE(TABLE_MODE == 0)) rendering (
     .clk_i(clk_i), .rst_ni(rst_ni), .frame_start_i(frame_start_i), .fault_i(fault_r[7:0]),
-    .base_w_i(regs[REG_BASE_W*64 +: 64]), .base_h_i(regs[REG_BASE_H*64 +: 64]),
+    .base_w_i(regs[`REG_BASE_W*64 +: 64]), .base_h_i(regs[`REG_BASE_H*64 +: 64]),
     .reg_we_i(reg_we_i), .reg_addr_i(reg_addr_i), .reg_wdata_i(reg_wdata_i),
     .smp_i(smp_o), .last_i(last), .bp_rreq_o(bp_rreq_o), .bp_rdata_i(bp_rdata_i), .bp_wreq_o(bp_wreq_o),
     .frame_done_o(frame_done_o));

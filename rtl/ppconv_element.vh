@@ -10,10 +10,14 @@
 //
 // A tap (the lateral links, the folding and left-folding delays) is {v, t, f}: an element
 // without its s word. The reset element (the SystemC Element{}) is all zero with id = -1.
-localparam [7:0] F_LIVE  = 8'h01;  // on the stream (the preamble and the drain included)
-localparam [7:0] F_LAST  = 8'h02;  // started by the frame's last read
-localparam [7:0] F_EI    = 8'h04;  // the i-slot is enabled
-localparam [7:0] F_EJ    = 8'h08;  // the j-slot is enabled
-localparam [7:0] F_EK    = 8'h10;  // the k-slot lies in the volume
-localparam [7:0] F_JNEXT = 8'h20;  // the j-slot lies in the next slice
-localparam [63:0] F_RESET = 64'hFFFF_FFFF_0000_0000;  // id = -1, ts = 0, flags = 0
+// (macros, not localparams: each block uses a few of them, and yosys 0.23 takes no packages)
+`ifndef PPCONV_ELEMENT_VH
+`define PPCONV_ELEMENT_VH
+`define F_LIVE 8'h01  // on the stream (the preamble and the drain included)
+`define F_LAST 8'h02  // started by the frame's last read
+`define F_EI 8'h04  // the i-slot is enabled
+`define F_EJ 8'h08  // the j-slot is enabled
+`define F_EK 8'h10  // the k-slot lies in the volume
+`define F_JNEXT 8'h20  // the j-slot lies in the next slice
+`define F_RESET 64'hFFFF_FFFF_0000_0000  // id = -1, ts = 0, flags = 0
+`endif

@@ -5,6 +5,7 @@
 // request in the cycle the sample arrives, the data two edges later, the write in that cycle.
 //   t = R((2^A - acc_a) alpha, L),  acc_a += t,  acc_c += R(t c, A + L - C),
 // each accumulator saturating at 1.0; R adds half an LSB before the shift (round half up) or not.
+`include "ppconv_faults.vh"
 module rendering_pipelines #(
   parameter integer N_P = 4,
   parameter integer SLOT_W = 10,
@@ -33,7 +34,6 @@ module rendering_pipelines #(
   output reg  [N_P*(1+BP_ADDR_W+ACC_A_W+3*ACC_C_W)-1:0] bp_wreq_o, // {we, address, a, r, g, b}
   output reg         frame_done_o
 );
-`include "ppconv_faults.vh"
 
   localparam integer SMP_W = 1 + 3 * SLOT_W + 2 * RAY_W + VOXEL_W;
   localparam integer ACC_W = ACC_A_W + 3 * ACC_C_W;
@@ -75,7 +75,7 @@ module rendering_pipelines #(
   // ---- the frame's configuration
   reg nearest_q;
   reg [31:0] base_w_q, base_h_q;
-  wire c_nearest = frame_start_i ? ((ROUND_NEAREST != 0) != (fault_i == FAULT_COMPOSITING_ROUNDING)) : nearest_q;
+  wire c_nearest = frame_start_i ? ((ROUND_NEAREST != 0) != (fault_i == `FAULT_COMPOSITING_ROUNDING)) : nearest_q;
   wire [31:0] c_base_w = frame_start_i ? base_w_i[31:0] : base_w_q;
   wire [31:0] c_base_h = frame_start_i ? base_h_i[31:0] : base_h_q;
 

@@ -17,6 +17,8 @@
 //
 // The block keeps its own copy of the per-slice table, written through the register port (the
 // register map's 0x10000 + 4 k + field), so that each pipeline reads it without sharing a port.
+`include "ppconv_element.vh"
+`include "ppconv_faults.vh"
 module shear_dda #(
   parameter integer N_P = 4,
   parameter integer M = 3,
@@ -46,8 +48,6 @@ module shear_dda #(
   output wire [63:0] f_o,        // {id, ts = 0, flags}
   output wire        read_o      // the voxel comes from a read (not the preamble or the drain)
 );
-`include "ppconv_element.vh"
-`include "ppconv_faults.vh"
 
   localparam integer BELOW = (M - 1) / 2;
   localparam integer ABOVE = M - 1 - BELOW;
@@ -84,17 +84,17 @@ module shear_dda #(
   function [DDA_W+17:0] resolve;  // {phase (16), enabled (1), ray (DDA_W + 1)}
     input signed [63:0] t;
     input signed [63:0] d;
-    input signed [63:0] a;
+    input signed [63:0] sigma;
     input round;
     reg signed [63:0] one, ray, rem, fr, ph;
-    reg en;
+    reg enabled;
     begin
       one = 64'sd1 <<< DDA_FRAC;
       ray = (t + one - 1) >>> DDA_FRAC;  // ceil(T / 2^F)
       rem = (ray <<< DDA_FRAC) - t;      // in [0, 2^F)
-      en = rem < d;
-      if (en) begin
-        fr = (rem * a) >>> DDA_FRAC;     // the offset in the cell, voxel units, F fraction bits
+      enabled = rem < d;
+      if (enabled) begin
+        fr = (rem * sigma) >>> DDA_FRAC;     // the offset in the cell, voxel units, F fraction bits
         if (DDA_FRAC - PHASE_W <= 0) ph = fr;
         else if (round) ph = (fr + (64'sd1 <<< (DDA_FRAC - PHASE_W - 1))) >>> (DDA_FRAC - PHASE_W);
         else ph = fr >>> (DDA_FRAC - PHASE_W);
@@ -102,7 +102,7 @@ module shear_dda #(
       end else begin
         ph = 64'sd1 <<< (PHASE_W - 1);
       end
-      resolve = {ph[15:0], en, ray[DDA_W:0]};
+      resolve = {ph[15:0], enabled, ray[DDA_W:0]};
     end
   endfunction
 
@@ -132,13 +132,13 @@ module shear_dda #(
   assign t_o = {si_q[15:0], sj_q[15:0], iray[15:0], jray_q[15:0]};
   assign s_o = {k_q[15:0], m_w[15:0], iphase, jphase_q};
   assign f_o = {read_o ? id_w[31:0] : 32'hFFFF_FFFF, 24'd0,
-                row_flags_q | (ei ? F_EI : 8'd0) | ((t_q + 1 == reads_q) ? F_LAST : 8'd0)};
+                row_flags_q | (ei ? `F_EI : 8'd0) | ((t_q + 1 == reads_q) ? `F_LAST : 8'd0)};
 
   // ---------------------------------------------------------------- the step
   // the configuration this cycle's loads use: the registers at frame start, else the latched copy
   wire        c_neg = start_i ? mirrored_i : neg_q;
   wire [7:0]  fault_w = fault_i;
-  wire        c_dda_fault = start_i ? (fault_w == FAULT_DDA_INCREMENT) : dda_fault_q;
+  wire        c_dda_fault = start_i ? (fault_w == `FAULT_DDA_INCREMENT) : dda_fault_q;
   wire signed [31:0] c_ext_i = start_i ? ext_i_i[31:0] : ext_i_q;
   wire signed [31:0] c_ext_j = start_i ? ext_j_i[31:0] : ext_j_q;
   wire signed [31:0] c_slot_lo = start_i ? slot_lo_i[31:0] : slot_lo_q;
@@ -146,7 +146,7 @@ module shear_dda #(
   wire signed [31:0] c_d = c_neg ? -32'sd1 : 32'sd1;
   wire signed [31:0] c_hi_j = start_i ? slot_hi_j_i[31:0] : hi_j_q;
   wire signed [31:0] c_base_h = start_i ? base_h_i[31:0] : base_h_q;
-  wire        c_round = start_i ? (fault_w == FAULT_PHASE_ROUNDED) : round_q;
+  wire        c_round = start_i ? (fault_w == `FAULT_PHASE_ROUNDED) : round_q;
 
   // along the row
   reg signed [31:0] g_n, r_n, k_n, rot_n, si_n, si0_n, sj_n;
@@ -249,9 +249,9 @@ module shear_dda #(
       base_w_q <= base_w_i[31:0];
       base_h_q <= base_h_i[31:0];
       reads_q <= $signed(ext_k_i) * $signed(slice_cycles_i);
-      round_q <= fault_w == FAULT_PHASE_ROUNDED;
-      invert_q <= fault_w == FAULT_ENABLE_INVERTED;
-      dda_fault_q <= fault_w == FAULT_DDA_INCREMENT;
+      round_q <= fault_w == `FAULT_PHASE_ROUNDED;
+      invert_q <= fault_w == `FAULT_ENABLE_INVERTED;
+      dda_fault_q <= fault_w == `FAULT_DDA_INCREMENT;
       t_q <= -$signed(preamble_i);
     end else if (en_i && step_i) begin
       t_q <= t_q + 1;
@@ -265,7 +265,7 @@ module shear_dda #(
       if (start_i || new_row) begin
         jray_q <= jres[DDA_W:0];
         jphase_q <= jres[DDA_W+17:DDA_W+2];
-        row_flags_q <= F_LIVE | (ej ? F_EJ : 8'd0) | (jnext_n ? F_JNEXT : 8'd0);
+        row_flags_q <= `F_LIVE | (ej ? `F_EJ : 8'd0) | (jnext_n ? `F_JNEXT : 8'd0);
       end
     end
   end

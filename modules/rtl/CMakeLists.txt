@@ -89,6 +89,11 @@ foreach(_c ${_configs})
     PREFIX Vppconv_core_${_name} TOP_MODULE ppconv_core
     SOURCES ${PPCONV_RTL_SOURCES}
     VERILATOR_ARGS -Wno-fatal -I${PROJECT_SOURCE_DIR}/rtl ${PROJECT_SOURCE_DIR}/rtl/ppconv.vlt ${_gl} ${PPCONV_VERILATOR_OPT} ${_extra})
+  # the lint of this configuration: -Wall with the waivers of rtl/ppconv.vlt prints nothing
+  add_test(NAME rtl_lint_${_name}
+    COMMAND ${VERILATOR_BIN} --lint-only -Wall -I${PROJECT_SOURCE_DIR}/rtl ${_gl} --top-module ppconv_core
+            ${PROJECT_SOURCE_DIR}/rtl/ppconv.vlt ${PPCONV_RTL_SOURCES})
+  set_tests_properties(rtl_lint_${_name} PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error" TIMEOUT 300)
   string(APPEND _includes "#include \"Vppconv_core_${_name}.h\"\n")
   if(_table)
     set(_tb true)

@@ -357,7 +357,6 @@ module tb_core #(
   reg [MAX_LANE-1:0] g, e;
   reg [8*16-1:0] port;
   reg found;
-  real t0;
 
   task apply_stimulus(input integer line);
     begin

@@ -23,7 +23,12 @@ target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
 ppconv_test(ppconv_vector_tests golden 600 test_vectors.cpp)
 ppconv_test(ppconv_scene_tests scene 600
   test_scene_keys.cpp test_scene_errors.cpp test_scene_volumes.cpp test_config.cpp test_builtins.cpp)
-ppconv_test(ppconv_wave_tests waves 600 test_wave_writer.cpp)
+# (the wave writer's tests link the support library alone: the verilated cores' libraries carry
+# their own copy of GTKWave's fstapi)
+add_executable(ppconv_wave_tests test_wave_writer.cpp)
+target_compile_options(ppconv_wave_tests PRIVATE ${PPCONV_WARNINGS})
+target_link_libraries(ppconv_wave_tests PRIVATE ppconv_support GTest::gtest_main)
+gtest_discover_tests(ppconv_wave_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS waves)
 target_include_directories(ppconv_wave_tests PRIVATE ${PPCONV_FSTAPI_DIR})  # reads FST back
 find_program(PPCONV_FST2VCD fst2vcd)  # optional cross-check with GTKWave's converters
 find_program(PPCONV_VCD2FST vcd2fst)
@@ -34,6 +39,11 @@ ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_fau
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
 ppconv_test(ppconv_rtl_tests rtl 900 test_rtl.cpp)
+
+# The Verilog core under a second simulator: a vector folder from the rtl level, run under Icarus
+# Verilog (testbench/icarus/tb_core.v), bit for bit.
+add_test(NAME rtl_icarus_vectors COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-icarus.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
