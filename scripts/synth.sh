@@ -46,12 +46,13 @@ cxx=${CXX:-g++}
 work=""
 limit=1800
 
-usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit "$1"; }
 while getopts "o:t:h" opt; do
   case $opt in
     o) work=$OPTARG ;;
     t) limit=$OPTARG ;;
-    *) usage ;;
+    h) usage 0 ;;
+    *) usage 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -83,7 +84,7 @@ peak() { sed -n 's/.*MEM: \([0-9.]*\) MB peak.*/\1/p' "$1" | tail -1; }
 # the passes that took most of a yosys run (its -d summary)
 toppasses() {
   sed -n '/^\(\[[0-9.]*\] \)\{0,1\}Time spent:/,$p' "$1" | sed 's/^\[[0-9.]*\] //' \
-    | awk 'NR > 1 && $3 == "calls" && n < 3 { printf "%s%s %s s", (n ? ", " : ""), $5, $4; n++ }'
+    | awk 'NR > 1 && $3 == "calls" && n < 3 { printf "%s%s %s s", (n ? ", " : ""), $6, $4; n++ }'
 }
 # run a yosys script with the timeout; on failure name the log and stop
 run_yosys() {  # NAME -> $work/cfg/NAME.{ys,log}; sets t_NAME, m_NAME
@@ -99,7 +100,7 @@ run_yosys() {  # NAME -> $work/cfg/NAME.{ys,log}; sets t_NAME, m_NAME
   printf -v "t_$name" '%s' "$(secs "$t0" "$t1")"
   printf -v "m_$name" '%s' "$(peak "$cw/$name.log")"
 }
-strip() { sed 's/^\[[0-9.]*\] //' "$@"; }  # yosys -t timestamps off
+untime() { sed -i 's/^\[[0-9.]*\] //' "$@"; }  # yosys -t timestamps off (the small tee'd files)
 
 status=0
 index=0
@@ -144,6 +145,12 @@ flatten
 select t:\$mul
 write_rtlil -selected $cw/muls.il
 select -clear
+design -save flat
+memory_collect
+select t:\$mem_v2 t:\$mem
+write_rtlil -selected $cw/mems_declared.il
+select -clear
+design -load flat
 memory -nomap
 select t:\$mem_v2 t:\$mem
 write_rtlil -selected $cw/mems.il
@@ -171,95 +178,106 @@ EOF
   run_yosys elaborate
   run_yosys coarse
   run_yosys synth
+  untime "$cw"/*.stat "$cw"/*.txt
 
-  # ---- multipliers (flattened copy after proc; opt; wreduce: one line per $mul instance)
+  # ---- multipliers (a flattened copy after proc; opt; wreduce: one $mul cell per instance; the
+  # defining file from the cell's name, $flatten\<path>.$mul$<file>:<line>$<n>)
   grep -v 'parameter .INIT' "$cw/muls.il" | awk '
-    /^ *attribute \\src / { src = $3 }
-    /^ *cell \$mul / { c = 1; as = "u"; bs = "u"; next }
+    /^ *cell \$mul / { c = 1; as = "u"; bs = "u"; f = $3; sub(/:[0-9]+\$[0-9]+$/, "", f); sub(/.*\//, "", f)
+                       if (f !~ /\.s?v$/) f = "?"; next }
     c && /parameter \\A_SIGNED/ { if ($3 + 0) as = "s" }
     c && /parameter \\B_SIGNED/ { if ($3 + 0) bs = "s" }
     c && /parameter \\A_WIDTH/ { aw = $3 }
     c && /parameter \\B_WIDTH/ { bw = $3 }
     c && /parameter \\Y_WIDTH/ { yw = $3 }
-    c && /^ *end$/ { f = src; gsub(/"/, "", f); sub(/:.*/, "", f); sub(/.*\//, "", f)
-                     print f, aw as "x" bw bs "->" yw; c = 0; src = "" }' > "$cw/muls.txt"
+    c && /^ *end$/ { print f, aw as "x" bw bs "->" yw; c = 0 }' > "$cw/muls.txt"
   mulgroup() {  # FILE-REGEX -> "N [k x AxB->Y, ...]"
-    local sel n
-    sel=$(awk -v re="$1" '$1 ~ re { print $2 }' "$cw/muls.txt")
-    n=$(grep -c . <<< "$sel" || true)
-    if [[ $n -eq 0 ]]; then echo 0; return; fi
-    echo "$n [$(sort <<< "$sel" | uniq -c | sort -k1,1nr | awk '{ printf "%s%d x %s", (NR > 1 ? ", " : ""), $1, $2 }')]"
+    awk -v re="$1" '$1 ~ re { print $2 }' "$cw/muls.txt" | sort | uniq -c | sort -k1,1nr -k2 \
+      | awk '{ n += $1; l = l sprintf("%s%d x %s", (NR > 1 ? ", " : ""), $1, $2) } END { print n + 0 (n ? " [" l "]" : "") }'
   }
   conv=$(mulgroup '^convolution_(group|pipeline)\.v$')
   comp=$(mulgroup '^rendering_pipelines\.v$')
   others=$(awk '$1 !~ /^(convolution_(group|pipeline)|rendering_pipelines)\.v$/ { print $1 }' "$cw/muls.txt" \
            | sort | uniq -c | awk '{ printf "%s%s %d", (NR > 1 ? ", " : ""), $2, $1 }')
-  nmul=$(grep -c . "$cw/muls.txt" || true)
-  hmul=$(strip "$cw/coarse_hier.stat" | sed -n '/=== design hierarchy ===/,$p' | awk '$1 ~ /^\$mul(_|$)/ { s += $2 } END { print s + 0 }')
+  nmul=$(awk 'END { print NR }' "$cw/muls.txt")
+  hier() { sed -n '/=== design hierarchy ===/,$p' "$cw/coarse_hier.stat"; }
+  hmul=$(hier | awk '$1 ~ /^\$mul(_|$)/ { s += $2 } END { print s + 0 }')
   echo "   multipliers after proc; opt; wreduce (\$mul cells, all instances; A x B -> Y bits, s signed):"
-  echo "     convolution (convolution_group, convolution_pipeline): ${conv}  -- expected 3*M*N_P = $((3 * m * n_p))"
-  echo "     compositing (rendering_pipelines): ${comp}"
+  echo "     convolution (convolution_group, convolution_pipeline): $conv"
+  echo "       expected 3*M*N_P = $((3 * m * n_p))"
+  echo "     compositing (rendering_pipelines): $comp"
   echo "     elsewhere: ${others:-none}; total $nmul (stat's design total: $hmul)"
-  echo "     per module (stat -width, one instance each):"
-  strip "$cw/coarse_hier.stat" | awk '
-    /^=== design hierarchy ===/ { exit }
-    /^=== / { mod = $2; sub(/^\$paramod\$[0-9a-f]*\\/, "", mod); sub(/^\\/, "", mod) }
-    $1 ~ /^\$mul(_|$)/ { line[mod] = line[mod] sprintf(" %s x%d", $1, $2) }
-    END { for (m in line) printf "       %-24s%s\n", m, line[m] }' | sort | uniq -c \
-    | awk '{ c = $1; $1 = ""; printf "%s%s\n", $0, (c > 1 ? "   (" c " parameterisations)" : "") }'
+  echo "     per module, one instance (stat -width: \$mul_<widest port>):"
+  awk '
+    /^=== design hierarchy ===/ { done = 1 }
+    !done && /^=== / { mod = $2; sub(/^\$paramod\$[0-9a-f]*\\/, "", mod); sub(/^\\/, "", mod); k++; name[k] = mod }
+    !done && $1 ~ /^\$mul(_|$)/ { line[k] = line[k] sprintf(" %s x%d", $1, $2) }
+    END { for (i = 1; i <= k; i++) if (line[i] != "") printf "%s:%s\n", name[i], line[i] }' "$cw/coarse_hier.stat" \
+    | sort | uniq -c | awk '{ c = $1; $1 = ""; sub(/^ /, ""); printf "       %s%s\n", $0, (c > 1 ? "  (" c " parameterisations alike)" : "") }'
 
-  # ---- memory bits ($mem_v2 after memory -nomap, flattened: one cell per instance)
-  grep -v 'parameter .INIT' "$cw/mems.il" | awk '
-    /^ *cell \$mem(_v2)? / { c = 1; next }
-    c && /parameter \\MEMID/ { id = $3; gsub(/"/, "", id); gsub(/\\/, "", id) }
-    c && /parameter \\SIZE/ { size = $3 }
-    c && /parameter \\WIDTH/ { width = $3 }
-    c && /^ *end$/ {
-      k = id
-      if (k ~ /rom_q$/) k = "weight ROM (rom_q)"
-      else if (k ~ /box_q$/) k = "box weights (box_q)"
-      else if (k ~ /j_group\..*\.d[vtsf]\.mem_q$/) k = "j-delay lines"
-      else if (k ~ /k_group\..*\.d[vtsf]\.mem_q$/) k = "k-delay lines"
-      else if (k ~ /\.l[vtf]\.mem_q$/) k = "left-folding delay lines"
-      else if (k ~ /(t0i_q|t0j_q|d_q|a_q)$/) k = "shear slice tables"
-      else if (k ~ /lut_[rgba]_q$/) k = "transfer-function LUT"
-      else if (k ~ /regs_q$/) k = "register file"
-      else { gsub(/\[[0-9]+\]/, "", k) }
-      print k "|" size "x" width "|" size * width; c = 0 }' > "$cw/mems.txt"
-  membits=$(awk -F'|' '{ s += $3 } END { print s + 0 }' "$cw/mems.txt")
-  nmem=$(grep -c . "$cw/mems.txt" || true)
-  prebits=$(strip "$cw/coarse_hier.stat" | sed -n '/=== design hierarchy ===/,$p' | awk '/Number of memory bits/ { print $NF; exit }')
-  echo "   memory bits before mapping (\$mem_v2 WIDTH*SIZE after memory -nomap): $membits in $nmem memories"
-  echo "     (stat before memory_collect: ${prebits:-?}; memories that optimise to constants are gone)"
-  sort "$cw/mems.txt" | awk -F'|' '
-    { if ($1 != k && NR > 1) flush(); k = $1; n++; bits += $3; if (index(" " shapes " ", " " $2 " ") == 0) shapes = shapes (shapes ? " " : "") $2 }
-    END { if (NR) flush() }
-    function flush() { printf "     %-26s %3d x %-12s %9d bits\n", k, n, shapes " words x bits", bits; n = 0; bits = 0; shapes = "" }' \
-    | sed 's/ words x bits/ (words x bits)/' | sort -k1,1
+  # ---- memory bits (flattened copy: one $mem_v2 cell per instance), as declared (memory_collect)
+  # and as synthesis keeps them (memory -nomap: constant bit columns dropped, constant-address read
+  # ports merged into wide ports, which can round a memory's size up to a power of two)
+  memkinds() {  # RTLIL -> kind|words x bits|bits, one line per memory
+    grep -v 'parameter .INIT' "$1" | awk '
+      /^ *cell \$mem(_v2)? / { c = 1; next }
+      c && /parameter \\MEMID/ { id = $3; gsub(/"/, "", id); gsub(/\\/, "", id) }
+      c && /parameter \\SIZE/ { size = $3 }
+      c && /parameter \\WIDTH/ { width = $3 }
+      c && /^ *end$/ {
+        k = id
+        if (k ~ /(^|\.)rom_q$/) k = "weight ROM (rom_q)"
+        else if (k ~ /(^|\.)box_q$/) k = "box weights (box_q)"
+        else if (k ~ /j_group\..*\.d[vtsf]\.mem_q$/) k = "j-delay lines"
+        else if (k ~ /k_group\..*\.d[vtsf]\.mem_q$/) k = "k-delay lines"
+        else if (k ~ /\.l[vtf]\.mem_q$/) k = "left-folding delay lines"
+        else if (k ~ /(^|\.)lut_[rgba]_q$/) k = "transfer-function LUT"
+        else if (k ~ /\.(t0i_q|t0j_q|d_q|a_q)$/) k = "shear slice tables"
+        else if (k ~ /(^|\.)regs_q$/) k = "register file"
+        else gsub(/\[[0-9]+\]/, "", k)
+        print k "|" size "x" width "|" size * width; c = 0 }' | sort
+  }
+  memkinds "$cw/mems_declared.il" > "$cw/mems_declared.txt"
+  memkinds "$cw/mems.il" > "$cw/mems.txt"
+  total() { awk -F'|' '{ s += $3 } END { print s + 0 }' "$1"; }
+  echo "   memory bits before mapping (\$mem_v2 WIDTH*SIZE): as declared (memory_collect) $(total "$cw/mems_declared.txt")" \
+       "in $(awk 'END { print NR }' "$cw/mems_declared.txt") memories; after memory -nomap $(total "$cw/mems.txt")" \
+       "in $(awk 'END { print NR }' "$cw/mems.txt")"
+  awk -F'|' '
+    FNR == 1 { f++ }
+    { if (!($1 in seen)) { seen[$1] = 1; order[++nk] = $1 }
+      if (f == 1) { n[$1]++; b1[$1] += $3; if (index(" " s1[$1] " ", " " $2 " ") == 0) s1[$1] = s1[$1] (s1[$1] != "" ? " " : "") $2 }
+      else { m[$1]++; b2[$1] += $3; if (index(" " s2[$1] " ", " " $2 " ") == 0) s2[$1] = s2[$1] (s2[$1] != "" ? " " : "") $2 } }
+    END {
+      printf "     %-26s %28s %28s\n", "(words x bits)", "declared", "after memory -nomap"
+      for (i = 1; i <= nk; i++) { k = order[i]
+        printf "     %-26s %3d x %-12s %9d  %3d x %-12s %9d\n", k, n[k], (s1[k] != "" ? s1[k] : "-"), b1[k], m[k], (s2[k] != "" ? s2[k] : "-"), b2[k] } }' \
+    "$cw/mems_declared.txt" "$cw/mems.txt"
 
   # ---- after synthesis
-  cells=$(strip "$cw/final.stat" | awk '/Number of cells/ { print $NF; exit }')
-  ffs=$(strip "$cw/final.stat" | awk '$1 ~ /^\$_.*DFF/ { s += $2 } END { print s + 0 }')
-  memcells=$(strip "$cw/final.stat" | awk '$1 ~ /^\$mem/ { s += $2 } END { print s + 0 }')
-  ltp_line=$(strip "$cw/ltp.txt" | grep -m1 'Longest topological path' || true)
-  ltp_len=$(sed -n 's/.*length=\([0-9-]*\).*/\1/p' <<< "$ltp_line")
-  ltp_from=$(strip "$cw/ltp.txt" | awk '$1 == "0:" { $1 = ""; sub(/^ /, ""); print; exit }')
-  ltp_to=$(strip "$cw/ltp.txt" | awk '$1 ~ /^[0-9]+:$/ { l = $0 } END { sub(/^ *[0-9]+: /, "", l); sub(/ \(via .*/, "", l); print l }')
+  cells=$(awk '/Number of cells/ && !n { print $NF; n = 1 }' "$cw/final.stat")
+  ffs=$(awk '$1 ~ /^\$_.*DFF/ { s += $2 } END { print s + 0 }' "$cw/final.stat")
+  memcells=$(awk '$1 ~ /^\$mem/ { s += $2 } END { print s + 0 }' "$cw/final.stat")
+  ltp_len=$(sed -n 's/.*Longest topological path.*(length=\([0-9-]*\)).*/\1/p' "$cw/ltp.txt")
+  ltp_from=$(awk '$1 == "0:" && !n { $1 = ""; sub(/^ /, ""); print; n = 1 }' "$cw/ltp.txt")
+  ltp_to=$(awk '$1 ~ /^[0-9]+:$/ { l = $0 } END { sub(/^ *[0-9]+: /, "", l); sub(/ \(via .*/, "", l); print l }' "$cw/ltp.txt")
+  ltp_ff=$(awk '$1 == "ff:" { $1 = ""; sub(/^ /, ""); sub(/ \(via .*/, ""); print }' "$cw/ltp.txt")
   loops=$(grep -c 'Detected loop' "$cw/synth.log" || true)
-  latches=$(strip "$cw/final_latches.txt" | awk '/objects/ { print $1; exit }')
-  coarse_latches=$(strip "$cw/coarse_latches.txt" | awk '/objects/ { print $1; exit }')
-  problems=$(strip "$cw/final_check.txt" | sed -n 's/.*[Ff]ound and reported \([0-9]*\) problems.*/\1/p' | tail -1)
-  coarse_problems=$(strip "$cw/synth.log" | sed -n 's/.*[Ff]ound and reported \([0-9]*\) problems.*/\1/p' | head -1)
+  latches=$(awk '/objects/ && !n { print $1; n = 1 }' "$cw/final_latches.txt")
+  coarse_latches=$(awk '/objects/ && !n { print $1; n = 1 }' "$cw/coarse_latches.txt")
+  problems=$(sed -n 's/.*[Ff]ound and reported \([0-9]*\) problems.*/\1/p' "$cw/final_check.txt")
+  coarse_problems=$(sed -n 's/.*[Ff]ound and reported \([0-9]*\) problems.*/\1/p' "$cw/synth.log" | sed -n 1p)
   undriven=$(grep -c 'is used but has no driver' "$cw/synth.log" || true)
-  echo "   after synthesis (flattened, memories kept as $memcells \$mem_v2 cells, abc -fast): $cells cells, $ffs flip-flops"
-  echo "     longest topological path (ltp -noff): ${ltp_len:-?} cells, from ${ltp_from:-?} to ${ltp_to:-?}"
+  echo "   after synthesis (flattened; memories kept as $memcells \$mem_v2 cells; abc -fast): $cells cells, $ffs flip-flops"
+  echo "     longest topological path (ltp -noff): ${ltp_len:-?} cells, ${ltp_from:-?} -> ${ltp_to:-?}${ltp_ff:+ (into $ltp_ff)}"
   echo "     latches: ${latches:-?} (after proc: ${coarse_latches:-?})"
-  echo "     check: ${problems:-?} problems; combinational loops: $([[ ${problems:-1} -eq 0 && $loops -eq 0 ]] && echo none || echo "see $cw/final_check.txt") (ltp: $loops loops)"
+  echo "     check: ${problems:-?} problems, combinational loops: $([[ ${problems:-1} -eq 0 && $loops -eq 0 ]] && echo none || echo "see $cw/final_check.txt") (ltp: $loops loops)"
   if [[ ${coarse_problems:-0} -ne 0 ]]; then
-    echo "     (synth's own check after flatten, before opt: $coarse_problems problems, $undriven of them undriven wires; see $cw/synth.log)"
+    echo "     (synth's own check, after flatten and before opt: $coarse_problems problems, $undriven of them 'used but has no driver'; $cw/synth.log)"
   fi
-  echo "   time / peak memory: elaborate ${t_elaborate} s / ${m_elaborate} MB ($(toppasses "$cw/elaborate.log")); coarse ${t_coarse} s / ${m_coarse} MB; synth ${t_synth} s / ${m_synth} MB ($(toppasses "$cw/synth.log"))"
-  echo "   logs: $cw"
+  echo "   time / yosys peak memory: elaborate ${t_elaborate} s / ${m_elaborate} MB ($(toppasses "$cw/elaborate.log"))"
+  echo "     coarse ${t_coarse} s / ${m_coarse} MB; synth ${t_synth} s / ${m_synth} MB ($(toppasses "$cw/synth.log"))"
+  echo "   logs, scripts, netlists: $cw"
   if [[ ${latches:-1} -ne 0 || ${problems:-1} -ne 0 || $loops -ne 0 ]]; then status=1; fi
   unset value
 done

@@ -72,6 +72,13 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
   j["config"]["core"] = {{"V_max", hw.V_max}, {"base_max", hw.base_max}, {"folds", hw.folds},
                          {"stage_bits", hw.stage_bits}, {"dda_bits", hw.dda_bits}, {"weight_bits", hw.weight_bits},
                          {"weight_table", hw.weight_table}, {"verilog_parameters", hw::verilog_parameters(hw)}};
+  if (r.extra.contains("rtl") && r.extra["rtl"].contains("core")) {
+    // the rtl level ran on a verilated configuration: its parameters (V_max, the base plane, the
+    // DDA's fraction bits and the delay lines' capacities follow it), at every level of the run
+    j["config"]["core"] = r.extra["rtl"]["core"];
+    j["config"]["delays"] = r.extra["rtl"]["core"]["delays"];
+    j["config"]["formats"]["dda_frac_bits"] = r.extra["rtl"]["core"]["dda_frac_bits"];
+  }
   j["config"]["layout"] = c.layout.ext;
   j["resources"] = {
       {"source", "elaboration parameters"},

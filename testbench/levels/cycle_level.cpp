@@ -217,6 +217,12 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
     probe->clk(clk);
   }
+  r.core = {{"V_max", params.V_max}, {"base_max", params.base_max}, {"folds", params.folds},
+            {"stage_bits", params.stage_bits}, {"dda_bits", params.dda_bits}, {"dda_frac_bits", params.dda_frac_bits},
+            {"weight_bits", params.weight_bits}, {"weight_table", params.weight_table},
+            {"delays", {{"j_delay", params.j_delay_capacity}, {"k_delay", params.k_delay_capacity},
+                        {"left_folding_delay", params.left_folding_capacity}, {"folding_delay", params.folding_delay}}},
+            {"verilog_parameters", verilog_parameters(params, opt.table.on)}};
   if (rtl.config)
     r.resources = {{"source", "verilated configuration " + std::string(rtl.config->name)},
                    {"verilog_parameters", rtl.config->gparams}, {"coverage", rtl.config->coverage}};
@@ -332,6 +338,7 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
   r.extra["resources"] = c.resources;
   if (!c.rtl_config.empty()) {
     r.extra["rtl"] = {{"configuration", c.rtl_config},
+                      {"core", c.core},
                       {"lockstep", opt.lockstep ? nlohmann::json{{"against", "the SystemC cycle core"},
                                                                  {"compared_cycles", c.lockstep_cycles}}
                                                 : nlohmann::json("off")}};

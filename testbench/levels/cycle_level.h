@@ -73,6 +73,7 @@ struct CycleResult {
   uint64_t wave_signals = 0;
   nlohmann::json resources;  // counted from the elaborated modules
   std::string rtl_config;    // rtl: the verilated configuration that ran
+  nlohmann::json core;       // the elaboration parameters the run used (rtl: the configuration's)
   uint64_t lockstep_cycles = 0;  // rtl: cycles compared with the cycle core
 };
 
