@@ -84,6 +84,10 @@ foreach(_c ${_configs})
   if(_cov)
     set(_extra --coverage-line)
   endif()
+  # the table configuration's registers are read by name for Tables 1 and 2 (Verilator's scope API)
+  if(_table)
+    list(APPEND _extra --public-flat-rw)
+  endif()
   message(STATUS "ppconv rtl configuration ${_name}: ${_g}")
   verilate(ppconv_rtl SYSTEMC TRACE_FST
     PREFIX Vppconv_core_${_name} TOP_MODULE ppconv_core

@@ -2,6 +2,7 @@
 // each with the request it was derived from, the -G list Verilator was given, and a factory for
 // its hw::RtlCore. The rtl level picks the one that serves a scene.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,13 @@ class RtlModel {
 // Writes the line and toggle coverage of every coverage-built core in this process (Verilator's
 // coverage.dat format, for verilator_coverage); false when none was built with coverage.
 bool rtl_coverage_write(const std::string& path);
+// The value of a signal of a verilated core built with --public-flat-rw (the table
+// configuration): `scope` is Verilator's scope name (the SystemC hierarchy, then the Verilog's,
+// generate blocks as name[n], e.g. top.core.rtl.ppconv_core.pipe[0].i_group), `var` the signal, at most 64 bits; false if either is
+// not found. The tables read the table configuration's registers through it.
+bool rtl_peek(const std::string& scope, const std::string& var, uint64_t* value);
+// Every public scope's name, one a line (to find a name for rtl_peek).
+std::string rtl_scopes();
 // Lets the verilated cores trace (before they are built, if a run dumps waves).
 void rtl_trace_ever_on();
 

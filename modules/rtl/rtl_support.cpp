@@ -1,5 +1,6 @@
 #include <verilated.h>
 #include <verilated_cov.h>
+#include <verilated_syms.h>
 
 #include "modules/rtl/rtl_configs.h"
 
@@ -11,6 +12,29 @@ bool rtl_coverage_write(const std::string& path) {
   if (!any) return false;
   Verilated::threadContextp()->coveragep()->write(path.c_str());
   return true;
+}
+
+bool rtl_peek(const std::string& scope, const std::string& var, uint64_t* value) {
+  const VerilatedScope* sc = Verilated::threadContextp()->scopeFind(scope.c_str());
+  if (!sc) return false;
+  VerilatedVar* v = sc->varFind(var.c_str());
+  if (!v) return false;
+  const uint32_t bytes = v->entSize();
+  const void* d = v->datap();
+  if (bytes == 1) *value = *static_cast<const CData*>(d);
+  else if (bytes == 2) *value = *static_cast<const SData*>(d);
+  else if (bytes == 4) *value = *static_cast<const IData*>(d);
+  else if (bytes == 8) *value = *static_cast<const QData*>(d);
+  else return false;
+  return true;
+}
+
+std::string rtl_scopes() {
+  std::string s;
+  const VerilatedScopeNameMap* m = Verilated::threadContextp()->scopeNameMap();
+  if (m)
+    for (const auto& kv : *m) s += std::string(kv.first) + "\n";
+  return s;
 }
 
 void rtl_trace_ever_on() { Verilated::traceEverOn(true); }

@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
   table->add_option("--memory-cycle-ns", tm, "Table 4: T_m")->capture_default_str();
   std::string table_fault;
   table->add_option("--fault", table_fault, "Table 3: measure with a fault of the catalogue injected");
+  std::string table_level = "cycle";
+  table->add_option("--level", table_level, "Table 1: cycle (the SystemC core) or rtl (the Verilog core's registers)")
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -271,12 +274,22 @@ int main(int argc, char** argv) {
         throw ppconv::InputError("--V", "--Np", "N_p must be a power of two that divides V (V <= 1024)");
       const ppconv::hw::Fault tf = parse_fault(table_fault, "--fault");
       if (tf != ppconv::hw::FAULT_NONE && table_n != 3) throw ppconv::InputError(table_fault, "--fault", "only Table 3 measures a faulted design");
-      nlohmann::json t = table_n == 1   ? ppconv::table1()
+      if (table_level != "cycle" && table_level != "rtl")
+        throw ppconv::InputError(table_level, "--level", "the tables run at the cycle or the rtl level");
+      if (table_level == "rtl" && table_n != 1)
+        throw ppconv::InputError(table_level, "--level", "only Table 1 is measured on the Verilog core so far");
+      nlohmann::json t = table_n == 1   ? ppconv::table1(table_level == "rtl")
                          : table_n == 2 ? ppconv::table2()
                          : table_n == 3 ? ppconv::table3(tV, tNp, tf)
                                         : ppconv::table4(tm);
       if (table_json) std::printf("%s\n", t.dump(1).c_str());
-      else std::printf("%s", ppconv::format_table(table_n, t).c_str());
+      else {
+        std::string text = ppconv::format_table(table_n, t);
+        const std::string from = "from the cycle level's registers";
+        if (table_level == "rtl" && text.find(from) != std::string::npos)
+          text.replace(text.find(from), from.size(), "from the Verilog core's registers (rtl, table_np4_m3_v4)");
+        std::printf("%s", text.c_str());
+      }
       return 0;
     }
   } catch (const ppconv::InputError& e) {

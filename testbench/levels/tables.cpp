@@ -13,6 +13,7 @@
 #include "levels/sideband.h"
 #include "levels/table_support.h"
 #include "levels/tlm_level.h"
+#include "modules/rtl/rtl_configs.h"
 #include "modules/system.h"
 
 namespace ppconv {
@@ -45,7 +46,7 @@ struct TableRun {
   SideBandDecoder sideband;
 };
 
-TableRun record_table_run(int cycles) {
+TableRun record_table_run(int cycles, bool rtl) {
   Prepared p = arch_scene(4, 4, KernelKind::lagrange3);
   for (int z = 0; z < 4; ++z)
     for (int y = 0; y < 4; ++y)
@@ -55,6 +56,49 @@ TableRun record_table_run(int cycles) {
   CycleOptions o;
   o.cross_check = false;
   o.table = TableMode{true, 128};
+  if (rtl) {
+    // the Verilog core's table configuration: its registers read by name (Verilator's scope API)
+    o.core = "rtl";
+    o.on_elaborate = [&](System& sys, Host& host) {
+      run.sideband = SideBandDecoder(host.frames()[0].program, 4);
+      rec = std::make_unique<Recorder>("recorder");
+      rec->clk(sys.clk_i);
+      const std::string top = std::string(sys.core.name()) + ".rtl.ppconv_core";
+      // W0-D as the stage takes it at an edge is the register's content in the cycle before
+      // (sampled at the previous negedge); the stage registers W<s>-c after the edge (this one)
+      auto prev_d = std::make_shared<std::vector<Element>>(4);
+      rec->on_cycle = [&run, top, prev_d](long) {
+        auto reg = [&](const std::string& scope, const std::string& var) {
+          uint64_t v = 0;
+          if (!hw::rtl_peek(top + "." + scope, var, &v))
+            throw std::runtime_error("table: no register " + top + "." + scope + "." + var +
+                                     " in the rtl core (hw::rtl_scopes() lists its scopes)");
+          return v;
+        };
+        // an element from its value and flags words (the id, the side band, in the flags' top half)
+        auto element = [](uint64_t v, uint64_t f) {
+          Element e;
+          e.v = int64_t(v);
+          e.id = int32_t(uint32_t(f >> 32));
+          return e;
+        };
+        Snapshot s;
+        for (int n = 0; n < 4; ++n) {
+          const std::string g = "pipe[" + std::to_string(n) + "].i_group";
+          s.D.push_back((*prev_d)[size_t(n)]);
+          (*prev_d)[size_t(n)] = element(reg(g, "own_d_v"), reg(g, "own_d_f"));
+          std::array<Element, 3> P;
+          P[0] = element(reg(g, "W0_c_v_q"), reg(g, "W0_c_f_q"));
+          for (int st = 1; st < 3; ++st) {
+            const std::string sg = g + ".stage[" + std::to_string(st) + "]";
+            P[size_t(st)] = element(reg(sg, "W_c_v_q"), reg(sg, "W_c_f_q"));
+          }
+          s.P.push_back(P);
+        }
+        run.snaps.push_back(std::move(s));
+      };
+    };
+  } else
   o.on_elaborate = [&](System& sys, Host& host) {
     run.sideband = SideBandDecoder(host.frames()[0].program, 4);
     rec = std::make_unique<Recorder>("recorder");
@@ -88,9 +132,10 @@ size_t time_one(const std::vector<Snapshot>& snaps) {
 // Runs the Table 1/2 simulation and calls row(time, now, before) for times 1 .. last: `now` is
 // the cycle of that time, `before` the cycle before it (the registers written in the last cycle).
 json table_rows(int last,
-               const std::function<void(json&, const SideBandDecoder&, int, const Snapshot&, const Snapshot&)>& row) {
+               const std::function<void(json&, const SideBandDecoder&, int, const Snapshot&, const Snapshot&)>& row,
+               bool rtl = false) {
   return in_child([&] {
-    const TableRun run = record_table_run(2000);
+    const TableRun run = record_table_run(2000, rtl);
     const size_t t1 = time_one(run.snaps);
     json rows = json::array();
     for (int time = 1; time <= last; ++time)
@@ -99,7 +144,7 @@ json table_rows(int last,
   });
 }
 
-json table1() {
+json table1(bool rtl) {
   return table_rows(5, [](json& rows, const SideBandDecoder&, int time, const Snapshot& now, const Snapshot& before) {
       for (int pipe = 0; pipe < 4; ++pipe) {
         const Element& d = now.D[size_t(pipe)];
@@ -117,7 +162,7 @@ json table1() {
           }
           rows.push_back({{"time", time}, {"location", "W" + std::to_string(s) + "-c"}, {"pipe", pipe}, {"value", v}});
         }
-  });
+  }, rtl);
 }
 
 json table2() {

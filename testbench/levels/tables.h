@@ -19,7 +19,8 @@
 
 namespace ppconv {
 
-nlohmann::json table1();
+// rtl: from the Verilog core's table configuration (table_np4_m3_v4), its registers read by name.
+nlohmann::json table1(bool rtl = false);
 nlohmann::json table2();
 // One configuration, or the sweep V in {4, 8, 16, 32, 64, 256}, N_p in {1, 2, 4, 8, 16}, N_p <= V.
 nlohmann::json table3(int V = 0, int Np = 0, hw::Fault fault = hw::FAULT_NONE);

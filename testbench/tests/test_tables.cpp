@@ -40,6 +40,12 @@ void expect_cells(const json& expected, const json& got, const char* table) {
 
 TEST(Table1, EveryCellMatchesThePaperAtTimes1To5) { expect_cells(vector_file("table1"), table1(), "Table 1"); }
 
+// The same table from the Verilog core's registers (the table configuration, verilated, read by
+// name through Verilator's scope API).
+TEST(Table1, FromTheVerilogCoresRegistersEveryCellMatchesThePaper) {
+  expect_cells(vector_file("table1"), table1(true), "Table 1 (rtl)");
+}
+
 TEST(Table1, Time5FollowsEquation12) {  // the row the copy of the paper prints rotated
   const json t = table1();
   int seen = 0;
