@@ -6,11 +6,13 @@
 # (hw::derive_core_params + hw::verilog_parameters, through ppconv_rtl_params, built and run here
 # at configure time). The default build verilates four; PPCONV_RTL_SLOW adds the regression's
 # others (CTest label rtl-slow); PPCONV_RTL_CONFIGS adds any list of the user's own.
+# (a cache variable, so that an experiment can build fewer; the tests expect these four)
 set(PPCONV_RTL_DEFAULT_CONFIGS
   "np4_m3_v256:4:3:256:512:8:default:0:0"   # builtin:demo and the 256^3 scenes with lagrange3, N_p = 4
   "np2_m2_v32:2:2:32:64:8:default:0:1"      # small: the regression, Icarus, yosys (with coverage)
   "np8_m4_v64:8:4:64:128:8:narrow:0:1"      # N_p = 8, M = 4, the narrow formats (with coverage)
-  "table_np4_m3_v4:4:3:4:8:8:default:1:0")  # Tables 1 and 2: identifier weights, no compositing
+  "table_np4_m3_v4:4:3:4:8:8:default:1:0"   # Tables 1 and 2: identifier weights, no compositing
+  CACHE STRING "the rtl configurations the default build verilates")
 set(PPCONV_RTL_SLOW_CONFIGS
   "np1_m1_v32:1:1:32:64:8:default:0:1"
   "np4_m2_v256:4:2:256:512:8:default:0:0"

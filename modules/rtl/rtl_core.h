@@ -149,7 +149,7 @@ class RtlCore : public CorePorts, public RtlModel {
 
   void trace_open(const std::string& path, const std::string& scope, int levels) override {
     trace_ = std::make_unique<VerilatedFstSc>();
-    if (!scope.empty()) trace_->dumpvars(levels, scope);
+    if (!scope.empty()) trace_->dumpvars(levels ? levels : 99, scope);  // (level 0 would mean everything)
     model.trace(trace_.get(), levels ? levels : 99);
     trace_->open(path.c_str());
   }

@@ -226,10 +226,10 @@ int main(int argc, char** argv) {
       if ((lockstep || !coverage.empty()) && level != "rtl")
         throw ppconv::InputError(lockstep ? "--lockstep" : coverage, lockstep ? "--lockstep" : "--coverage",
                                  "only the rtl level has it (--level rtl)");
-      if (level == "rtl" && !waves.empty() && (copt.waves.scopes.size() > 1 || !waves_window.empty()))
-        throw ppconv::InputError(waves, "--waves-scope",
-                                 "the rtl level dumps one scope (a Verilog hierarchy name) for the whole run; no "
-                                 "--waves-window");
+      if (level == "rtl" && !waves.empty() && (!copt.waves.scopes.empty() || !waves_window.empty()))
+        throw ppconv::InputError(waves, copt.waves.scopes.empty() ? "--waves-window" : "--waves-scope",
+                                 "the rtl level dumps the whole Verilog core for the whole run (Verilator's SystemC "
+                                 "tracer); choose the signals in GTKWave (the .gtkw beside the dump groups them)");
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
       return cmd_render(scene, level, out, sets, threads, quiet, copt);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cosim/cosim.h"
@@ -13,6 +14,7 @@
 #include "levels/rtl_select.h"
 #include "modules/rtl/rtl_configs.h"
 #include "modules/system.h"
+#include "support/wave_writer.h"
 
 namespace ppconv {
 namespace {
@@ -234,7 +236,9 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   if (rtl_model && !opt.waves.path.empty()) {
     // Verilator's own dump of the core (its scopes: top.core.rtl.ppconv_core...), from time 0
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    rtl_model->trace_open(opt.waves.path, opt.waves.scopes.empty() ? std::string() : opt.waves.scopes.front(), 0);
+    const auto parent = std::filesystem::path(opt.waves.path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    rtl_model->trace_open(opt.waves.path, "", 0);  // the whole core (the front door refuses a scope)
   }
   const auto ts = std::chrono::steady_clock::now();
   if (opt.progress && bound > 1000000) {
@@ -254,6 +258,24 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   if (rtl_model && !opt.waves.path.empty()) {
     rtl_model->trace_close();
     r.waves = opt.waves.path;
+    // the GTKWave save file beside it: the frame's strobes, then per pipeline and group the
+    // paper's registers (W0-D, W<s>-c, the folding selectors), then the ports
+    const std::string c = std::string(sys.core.name()) + ".rtl.ppconv_core.";
+    std::vector<WaveGroup> groups{{"core", {c + "clk_i", c + "rst_ni", c + "frame_start_i", c + "frame_done_o"}}};
+    for (int n = 0; n < params.Np; ++n)
+      for (const char* g : {"i_group", "j_group", "k_group"}) {
+        const std::string b = c + "pipe[" + std::to_string(n) + "]." + g + ".";
+        WaveGroup w{"pipe[" + std::to_string(n) + "]." + g, {b + "W0_D", b + "W0_c_v_q"}};
+        for (int st = 1; st < params.M; ++st) {
+          const std::string sb = b + "stage[" + std::to_string(st) + "].";
+          w.signals.push_back(sb + "W_sel");
+          w.signals.push_back(sb + "W_c_v_q");
+        }
+        groups.push_back(std::move(w));
+      }
+    groups.push_back({"ports", {c + "bank_req_o", c + "bank_rdata_i", c + "smp_o", c + "bp_rreq_o", c + "bp_wreq_o"}});
+    r.gtkw = std::filesystem::path(opt.waves.path).replace_extension(".gtkw").string();
+    write_gtkw(r.gtkw, opt.waves.path, groups);
   }
   if (rtl.config && !opt.coverage.empty() && !rtl_coverage_write(opt.coverage))
     throw InputError("--coverage", "coverage", std::string("configuration ") + rtl.config->name +

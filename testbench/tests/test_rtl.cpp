@@ -203,3 +203,21 @@ TEST(RtlVectors, AFolderReplaysOnTheVerilatedCoreAndAFlippedBitFails) {
   EXPECT_NE(m.get<std::string>().find("cycle 1500"), std::string::npos) << m;
   fs::remove_all(dir);
 }
+
+TEST(RtlWaves, AnRtlRunDumpsTheVerilogCoreWithASaveFileGroupedByPipelineAndStage) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ppconv_rtl_waves_" + std::to_string(::getpid()));
+  CycleOptions o = lockstep();
+  o.waves.path = (dir / "core.fst").string();
+  const json r = rtl_run("builtin:fig11a", {"volume.size=16", "hardware.pipelines=2"}, o);
+  EXPECT_FALSE(r["mismatch"].get<bool>()) << r["message"];
+  ASSERT_TRUE(fs::exists(dir / "core.fst"));
+  EXPECT_GT(fs::file_size(dir / "core.fst"), 10000u);
+  std::ifstream in(dir / "core.gtkw");
+  const std::string gtkw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // names resolved against the dump (GTKWave's [msb:lsb] suffix): the signals are in it
+  EXPECT_NE(gtkw.find("-pipe[1].j_group"), std::string::npos);
+  EXPECT_NE(gtkw.find("top.core.rtl.ppconv_core.pipe[1].j_group.stage[1].W_c_v_q[63:0]"), std::string::npos) << gtkw;
+  EXPECT_NE(gtkw.find("top.core.rtl.ppconv_core.pipe[0].i_group.W0_D[63:0]"), std::string::npos);
+  fs::remove_all(dir);
+}
