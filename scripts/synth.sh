@@ -24,19 +24,26 @@
 # and prints:
 #   - the multipliers: convolution (convolution_group.v / convolution_pipeline.v; expected 3*M*N_P),
 #     compositing (rendering_pipelines.v) and elsewhere, with their widths (A x B -> Y, s signed)
-#   - memory bits before mapping, per memory kind (memories stay $mem_v2 cells: the delay lines,
-#     the weight ROM, the slice tables, the LUT and the register file are not mapped to flip-flops,
-#     which the K-delay lines of CAP+2 words would make far larger and slower)
+#     and source lines; multipliers with a constant operand (e.g. the weight ROM's address
+#     (...) * M when M is not a power of two) are counted apart; and stat's per-module lines
+#   - memory bits before mapping, per memory kind, as declared (memory_collect) and as synthesis
+#     keeps them (memory -nomap). Memories stay $mem_v2 cells throughout: the delay lines (CAP+2
+#     words), the weight ROM, the slice tables, the LUT and the register file are not mapped to
+#     flip-flops (memory_map would turn the K-delay lines alone into 10^5 flip-flops and muxes)
 #   - after synthesis: cells, flip-flops, the longest topological path in cells (ltp -noff: FFs and
 #     the $mem_v2 cells end paths), latches ($dlatch*, $_DLATCH*), check's problem count (it finds
-#     combinational loops; 0 expected) and any loop ltp detected.
+#     combinational loops; 0 expected) and any loop ltp detected
+#   - each step's wall time and peak memory, with the passes that took longest
 # Exit status: 0; 1 if a latch, a check problem or a loop was found; 2 for a usage error; other:
 # a step failed (its log is named).
 #
-# Time (2 cores, yosys 0.23): most of step 1 is yosys evaluating convolution_group's weight ROM
-# (its initial block calls the constant function lag_w once per ROM word; yosys 0.23 takes time
-# quadratic in the number of calls), about 1 min per convolution_group variant (3 per
-# configuration) for M = 2 and longer for M = 3.
+# Time, 2 cores: "2 2 32 64 8 default 0" about 4.5 min (elaborate 2 min, coarse 8 s, synth 2 min,
+# 1.3 GB); "4 3 16 32 8 default 0" about 16 min (elaborate 11 min, coarse 18 s, synth 5 min, 3.1 GB).
+# Nearly all of "elaborate" is yosys evaluating convolution_group's weight ROM: its initial block
+# calls the constant function lag_w (or table_w) once per ROM word, 2 * 2^PHASE_W * M words, and
+# each call costs yosys 0.23 time that grows with the calls already made (quadratic in all), once
+# per convolution_group variant (i, j, k: three per configuration). Computing the whole table in
+# one constant function without nested calls makes it seconds (same ROM contents).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -58,6 +65,10 @@ done
 shift $((OPTIND - 1))
 [[ $limit =~ ^[0-9]+$ ]] || { echo "synth.sh: -t wants seconds" >&2; exit 2; }
 if [[ $# -eq 0 ]]; then set -- "2 2 32 64 8 default 0" "4 3 16 32 8 default 0"; fi
+for config in "$@"; do
+  read -r -a args <<< "${config//,/ }"
+  [[ ${#args[@]} -eq 7 ]] || { echo "synth.sh: CONFIG wants 7 fields: '$config'" >&2; exit 2; }
+done
 
 command -v "$yosys" > /dev/null || { echo "synth.sh: no $yosys" >&2; exit 2; }
 command -v "$cxx" > /dev/null || { echo "synth.sh: no $cxx" >&2; exit 2; }
@@ -181,31 +192,43 @@ EOF
   untime "$cw"/*.stat "$cw"/*.txt
 
   # ---- multipliers (a flattened copy after proc; opt; wreduce: one $mul cell per instance; the
-  # defining file from the cell's name, $flatten\<path>.$mul$<file>:<line>$<n>)
+  # defining file and line from the cell's name, $flatten\<path>.$mul$<file>:<line>$<n>; a
+  # multiplier with a constant operand is counted apart)
   grep -v 'parameter .INIT' "$cw/muls.il" | awk '
-    /^ *cell \$mul / { c = 1; as = "u"; bs = "u"; f = $3; sub(/:[0-9]+\$[0-9]+$/, "", f); sub(/.*\//, "", f)
-                       if (f !~ /\.s?v$/) f = "?"; next }
+    /^ *cell \$mul / { c = 1; as = "u"; bs = "u"; k = "var"; f = $3; sub(/\$[0-9]+$/, "", f); sub(/.*\//, "", f)
+                       if (f !~ /\.s?v:[0-9]+$/) f = "?:0"; next }
     c && /parameter \\A_SIGNED/ { if ($3 + 0) as = "s" }
     c && /parameter \\B_SIGNED/ { if ($3 + 0) bs = "s" }
     c && /parameter \\A_WIDTH/ { aw = $3 }
     c && /parameter \\B_WIDTH/ { bw = $3 }
     c && /parameter \\Y_WIDTH/ { yw = $3 }
-    c && /^ *end$/ { print f, aw as "x" bw bs "->" yw; c = 0 }' > "$cw/muls.txt"
-  mulgroup() {  # FILE-REGEX -> "N [k x AxB->Y, ...]"
-    awk -v re="$1" '$1 ~ re { print $2 }' "$cw/muls.txt" | sort | uniq -c | sort -k1,1nr -k2 \
-      | awk '{ n += $1; l = l sprintf("%s%d x %s", (NR > 1 ? ", " : ""), $1, $2) } END { print n + 0 (n ? " [" l "]" : "") }'
+    c && /^ *connect \\[AB] [0-9]+\047[01xz]+$/ { k = "const" }
+    c && /^ *end$/ { split(f, fl, ":"); print fl[1], fl[2], k, aw as "x" bw bs "->" yw; c = 0 }' > "$cw/muls.txt"
+  mulgroup() {  # FILE-REGEX var|const -> "N [k x AxB->Y (lines), ...]"
+    awk -v re="$1" -v k="$2" '$1 ~ re && $3 == k { print $4, $2 }' "$cw/muls.txt" | sort -k1,1 -k2,2n | awk '
+      function flush() { if (w != "") { out[++no] = sprintf("%d x %s (line %s)", c, w, ls); cnt[no] = c } }
+      $1 != w { flush(); w = $1; c = 0; ls = ""; last = "" }
+      { c++; n++; if ($2 != last) { ls = ls (ls != "" ? "," : "") $2; last = $2 } }
+      END { flush(); printf "%d", n
+            if (no) { printf " ["; for (i = 1; i <= no; i++) printf "%s%s", (i > 1 ? ", " : ""), out[i]; printf "]" }
+            printf "\n" }'
   }
-  conv=$(mulgroup '^convolution_(group|pipeline)\.v$')
-  comp=$(mulgroup '^rendering_pipelines\.v$')
-  others=$(awk '$1 !~ /^(convolution_(group|pipeline)|rendering_pipelines)\.v$/ { print $1 }' "$cw/muls.txt" \
-           | sort | uniq -c | awk '{ printf "%s%s %d", (NR > 1 ? ", " : ""), $2, $1 }')
+  conv_re='^convolution_(group|pipeline)\.v$'
+  comp_re='^rendering_pipelines\.v$'
+  conv=$(mulgroup "$conv_re" var)
+  conv_k=$(mulgroup "$conv_re" const)
+  comp=$(mulgroup "$comp_re" var)
+  comp_k=$(mulgroup "$comp_re" const)
+  others=$(awk '$1 !~ /^(convolution_(group|pipeline)|rendering_pipelines)\.v$/ { print $1 " " $3 }' "$cw/muls.txt" \
+           | sort | uniq -c | awk '{ printf "%s%s %d%s", (NR > 1 ? ", " : ""), $2, $1, ($3 == "const" ? " by a constant" : "") }')
   nmul=$(awk 'END { print NR }' "$cw/muls.txt")
   hier() { sed -n '/=== design hierarchy ===/,$p' "$cw/coarse_hier.stat"; }
   hmul=$(hier | awk '$1 ~ /^\$mul(_|$)/ { s += $2 } END { print s + 0 }')
   echo "   multipliers after proc; opt; wreduce (\$mul cells, all instances; A x B -> Y bits, s signed):"
-  echo "     convolution (convolution_group, convolution_pipeline): $conv"
-  echo "       expected 3*M*N_P = $((3 * m * n_p))"
+  echo "     convolution (convolution_group, convolution_pipeline): $conv -- expected 3*M*N_P = $((3 * m * n_p))"
+  [[ $conv_k == 0 ]] || echo "       and by a constant: $conv_k"
   echo "     compositing (rendering_pipelines): $comp"
+  [[ $comp_k == 0 ]] || echo "       and by a constant: $comp_k"
   echo "     elsewhere: ${others:-none}; total $nmul (stat's design total: $hmul)"
   echo "     per module, one instance (stat -width: \$mul_<widest port>):"
   awk '

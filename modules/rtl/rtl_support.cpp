@@ -10,8 +10,13 @@ bool rtl_coverage_write(const std::string& path) {
   bool any = false;
   for (const auto& c : rtl_configs()) any = any || c.coverage;
   if (!any) return false;
+#if VM_COVERAGE  // (a build with no coverage configuration links no coverage runtime)
   Verilated::threadContextp()->coveragep()->write(path.c_str());
   return true;
+#else
+  (void)path;
+  return false;
+#endif
 }
 
 bool rtl_peek(const std::string& scope, const std::string& var, uint64_t* value) {

@@ -8,6 +8,8 @@
 #   cycle   the cycle level (tables, bit-exactness, timing, faults)
 #   cli     the command line, end to end (scripts/test-cli.sh)
 #   rtl     the Verilog core: verilated (lock-step, cross-check, faults, vectors), linted, under Icarus
+#   rtl-slow  the Verilog core's further configurations (cmake -DPPCONV_RTL_SLOW=ON); not in the
+#           default build; scripts/test.sh -L rtl-slow
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -39,6 +41,9 @@ ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_fau
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
 ppconv_test(ppconv_rtl_tests rtl 900 test_rtl.cpp)
+if(PPCONV_RTL_SLOW)
+  ppconv_test(ppconv_rtl_slow_tests rtl-slow 1800 test_rtl_slow.cpp)
+endif()
 
 # The Verilog core under a second simulator: a vector folder from the rtl level, run under Icarus
 # Verilog (testbench/icarus/tb_core.v), bit for bit.
