@@ -46,7 +46,7 @@ class Monitor : public sc_core::sc_module {
       const BaseWrite& w = sys_.bp_wreq[size_t(n)].read();
       if (w.we && !cosim->step_write({n, w.addr, w.data.a, w.data.r, w.data.g, w.data.b}, cycle)) mismatch = true;
     }
-    if (mismatch) sc_core::sc_stop();
+    if (mismatch) stop_simulation_once();
   }
   System& sys_;
   long edge_ = 0;

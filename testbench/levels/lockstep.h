@@ -16,6 +16,13 @@
 
 namespace ppconv {
 
+// Stops the simulation once (the checker and the lock-step may both see the first mismatch in
+// the same cycle; SystemC warns about a second sc_stop). One elaboration per process.
+inline void stop_simulation_once() {
+  static bool stopped = false;
+  if (!stopped) stopped = true, sc_core::sc_stop();
+}
+
 class LockStep : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
@@ -70,7 +77,7 @@ class LockStep : public sc_core::sc_module {
            same("bp_rreq_o", n, bp_rreq_[n].read(), sys_.bp_rreq[n].read(), cycle) &&
            same("bp_wreq_o", n, bp_wreq_[n].read(), sys_.bp_wreq[n].read(), cycle) &&
            same("smp_o", n, smp_[n].read(), sys_.smp[n].read(), cycle);
-    if (!ok) sc_core::sc_stop();
+    if (!ok) stop_simulation_once();
   }
   hw::System& sys_;
   hw::Core shadow_;
