@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
       if (!waves.empty() && !level.empty() && level != "cycle" && level != "rtl")
         throw ppconv::InputError(waves, "--waves", "waves come from the cycle or rtl level (--level cycle, --level rtl)");
       if ((lockstep || !coverage.empty()) && level != "rtl")
-        throw ppconv::InputError(lockstep ? "--lockstep" : coverage, lockstep ? "--lockstep" : "--coverage",
+        throw ppconv::InputError(lockstep ? "render" : coverage, lockstep ? "--lockstep" : "--coverage",
                                  "only the rtl level has it (--level rtl)");
       if (level == "rtl" && !waves.empty() && (!copt.waves.scopes.empty() || !waves_window.empty()))
         throw ppconv::InputError(waves, copt.waves.scopes.empty() ? "--waves-window" : "--waves-scope",

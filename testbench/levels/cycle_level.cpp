@@ -124,6 +124,10 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     rtl = select_rtl_config(frames, base_max, opt.table.on);
     params = rtl.params;
     r.rtl_config = rtl.config->name;
+    if (!opt.coverage.empty() && !rtl.config->coverage)
+      throw InputError(opt.coverage, "--coverage",
+                       std::string("configuration ") + rtl.config->name +
+                           " is built without coverage (ppconv rtl-configs names the ones with it)");
     if (!opt.waves.path.empty()) rtl_trace_ever_on();
   } else if (opt.core != "cycle") {
     throw std::logic_error("run_cycle_frames: unknown core " + opt.core);
@@ -278,8 +282,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     write_gtkw(r.gtkw, opt.waves.path, groups);
   }
   if (rtl.config && !opt.coverage.empty() && !rtl_coverage_write(opt.coverage))
-    throw InputError("--coverage", "coverage", std::string("configuration ") + rtl.config->name +
-                                                   " was built without coverage");
+    throw std::logic_error("the coverage of " + std::string(rtl.config->name) + " could not be written");
   if (lockstep) {
     r.lockstep_cycles = lockstep->compared_cycles;
     if (lockstep->mismatch && !r.mismatch) {
