@@ -139,6 +139,49 @@ module convolution_group #(
   reg signed [WV_W-1:0] rom_q [0:ROM_N-1];    // [truncated][phase][tap]
   reg signed [WV_W-1:0] box_q [0:2*M-1];      // [truncated][tap]
   /*verilator coverage_on*/
+  // The whole ROM from one constant-function call, with lag_n, lag_r, lag_w and table_w written out
+  // (no nested calls): yosys 0.23 spends on each constant-function call time that grows with the
+  // calls made before it, so a call per word (2 * 2^PHASE_W * M of them) is quadratic.
+  function [ROM_N*WV_W-1:0] rom_image;
+    input integer unused_arg;
+    integer fi, fl, ft, q, big, ex;
+    reg signed [63:0] w, sum, t, two, num, n_q, n_big, r_q, r_l, abs_q, abs_big;
+    begin
+      rom_image = 0;
+      ex = (M == 1) ? 0 : (M == 2) ? PHASE_W : 2 * PHASE_W + 3;
+      if (ROM_N > 1)
+        for (ft = 0; ft < 2; ft = ft + 1)
+          for (fi = 0; fi < PH; fi = fi + 1)
+            for (fl = 0; fl < M; fl = fl + 1) begin
+              if (TABLE_MODE != 0) begin
+                w = 64'sd1;
+                for (q = 0; q < fl; q = q + 1) w = w * TABLE_BASE;
+              end else begin
+                t = 2 * fi - (64'sd1 <<< PHASE_W);
+                two = 64'sd1 <<< (PHASE_W + 1);
+                sum = 0; big = 0; r_l = 0; n_big = 0;
+                for (q = 0; q < M; q = q + 1) begin
+                  if (M == 1) n_q = 64'sd1;                                   // lag_n
+                  else if (M == 2) n_q = (q == 0) ? (64'sd1 <<< PHASE_W) - fi : fi;
+                  else n_q = (q == 0) ? t * (t - two) : (q == 1) ? 2 * ((64'sd1 <<< (2 * PHASE_W + 2)) - t * t) : t * (t + two);
+                  num = n_q <<< WEIGHT_FRAC;                                  // lag_r
+                  if (ex == 0) r_q = num;
+                  else if (ft != 0) r_q = num >>> ex;
+                  else r_q = (num + (64'sd1 <<< (ex - 1))) >>> ex;
+                  sum = sum + r_q;                                            // lag_w
+                  if (q == fl) r_l = r_q;
+                  abs_q = (n_q < 0) ? -n_q : n_q;
+                  abs_big = (n_big < 0) ? -n_big : n_big;
+                  if (q == 0) n_big = n_q;
+                  else if (abs_q > abs_big) begin big = q; n_big = n_q; end
+                end
+                w = r_l + ((fl == big) ? (64'sd1 <<< WEIGHT_FRAC) - sum : 64'sd0);
+              end
+              rom_image[((ft * PH + fi) * M + fl) * WV_W +: WV_W] = w[WV_W-1:0];
+            end
+    end
+  endfunction
+  localparam [ROM_N*WV_W-1:0] ROM_IMAGE = rom_image(0);
   integer ri, rl, rt;
   initial begin
     for (rt = 0; rt < 2; rt = rt + 1)
@@ -146,7 +189,7 @@ module convolution_group #(
         box_q[rt * M + rl] = box_w(rl, rt);
         if (ROM_N > 1)
           for (ri = 0; ri < PH; ri = ri + 1)
-            rom_q[(rt * PH + ri) * M + rl] = TABLE_MODE ? table_w(rl) : lag_w(ri, rl, rt);
+            rom_q[(rt * PH + ri) * M + rl] = ROM_IMAGE[((rt * PH + ri) * M + rl) * WV_W +: WV_W];
       end
   end
 
