@@ -37,13 +37,13 @@
 # Exit status: 0; 1 if a latch, a check problem or a loop was found; 2 for a usage error; other:
 # a step failed (its log is named).
 #
-# Time, 2 cores: "2 2 32 64 8 default 0" about 4.5 min (elaborate 2 min, coarse 8 s, synth 2 min,
-# 1.3 GB); "4 3 16 32 8 default 0" about 16 min (elaborate 11 min, coarse 18 s, synth 5 min, 3.1 GB).
-# Nearly all of "elaborate" is yosys evaluating convolution_group's weight ROM: its initial block
-# calls the constant function lag_w (or table_w) once per ROM word, 2 * 2^PHASE_W * M words, and
-# each call costs yosys 0.23 time that grows with the calls already made (quadratic in all), once
-# per convolution_group variant (i, j, k: three per configuration). Computing the whole table in
-# one constant function without nested calls makes it seconds (same ROM contents).
+# Time, 2 cores, before the weight ROM became one constant function: "2 2 32 64 8 default 0" about
+# 4.5 min (elaborate 2 min, coarse 8 s, synth 2 min, 1.3 GB); "4 3 16 32 8 default 0" about 16 min
+# (elaborate 11 min, coarse 18 s, synth 5 min, 3.1 GB). Nearly all of "elaborate" was yosys
+# evaluating the ROM's initial block, a constant-function call per ROM word (2 * 2^PHASE_W * M
+# words), each costing yosys 0.23 time that grows with the calls already made; convolution_group.v
+# now computes the whole ROM in one call (rom_image), which makes elaboration seconds and both
+# configurations about 9 min in all (measured on a copy with that change).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
