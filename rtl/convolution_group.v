@@ -55,64 +55,6 @@ module convolution_group #(
   localparam integer OWN_N = 2 * FOLDS;  // the own element's folding delays, with the folding+1 fault's spare
 
   // ---------------------------------------------------------------- the weight ROM
-  // Lagrange of order M - 1 (M <= 3) at phase ph, tap l, rounded half up or truncated to W
-  // fraction bits, the residual to the first tap of largest |n_l| so the M weights sum to 2^W.
-  function signed [63:0] lag_n;  // the exact numerator n_l (denominator 2^lag_e)
-    input integer ph;
-    input integer l;
-    reg signed [63:0] t, two;
-    begin
-      if (M == 1) lag_n = 64'sd1;
-      else if (M == 2) lag_n = (l == 0) ? (64'sd1 <<< PHASE_W) - ph : ph;
-      else begin
-        t = 2 * ph - (64'sd1 <<< PHASE_W);
-        two = 64'sd1 <<< (PHASE_W + 1);
-        lag_n = (l == 0) ? t * (t - two) : (l == 1) ? 2 * ((64'sd1 <<< (2 * PHASE_W + 2)) - t * t) : t * (t + two);
-      end
-    end
-  endfunction
-  function integer lag_e;
-    input integer unused_arg;
-    begin
-      lag_e = (M == 1) ? 0 : (M == 2) ? PHASE_W : 2 * PHASE_W + 3;
-    end
-  endfunction
-  function signed [63:0] lag_r;  // n_l 2^W / 2^E, rounded or truncated
-    input integer ph;
-    input integer l;
-    input integer trunc;
-    reg signed [63:0] num;
-    integer ex;
-    begin
-      ex = lag_e(0);
-      num = lag_n(ph, l) <<< WEIGHT_FRAC;
-      if (ex == 0) lag_r = num;
-      else if (trunc != 0) lag_r = num >>> ex;
-      else lag_r = (num + (64'sd1 <<< (ex - 1))) >>> ex;
-    end
-  endfunction
-  function signed [63:0] abs64;
-    input signed [63:0] val;
-    begin
-      abs64 = (val < 0) ? -val : val;
-    end
-  endfunction
-  function signed [63:0] lag_w;
-    input integer ph;
-    input integer l;
-    input integer trunc;
-    reg signed [63:0] sum;
-    integer q, big;
-    begin
-      sum = 0;
-      big = 0;
-      for (q = 0; q < M; q = q + 1) begin
-        sum = sum + lag_r(ph, q, trunc);
-        if (abs64(lag_n(ph, q)) > abs64(lag_n(ph, big))) big = q;
-      end
-      lag_w = lag_r(ph, l, trunc) + ((l == big) ? (64'sd1 <<< WEIGHT_FRAC) - sum : 64'sd0);
-    end
-  endfunction
   function signed [63:0] box_w;  // 1/M each, the residual to tap 0
     input integer l;
     input integer trunc;
@@ -123,14 +65,6 @@ module convolution_group #(
       box_w = r + ((l == 0) ? one - r * M : 64'sd0);
     end
   endfunction
-  function signed [63:0] table_w;  // TABLE_BASE^l
-    input integer l;
-    integer q;
-    begin
-      table_w = 64'sd1;
-      for (q = 0; q < l; q = q + 1) table_w = table_w * TABLE_BASE;
-    end
-  endfunction
 
   localparam integer ROM_N = (TABLE_MODE != 0 || M <= 3) ? 2 * PH * M : 1;
   localparam integer WV_W = TABLE_MODE ? 64 : WEIGHT_W;  // a weight's width
@@ -139,7 +73,9 @@ module convolution_group #(
   reg signed [WV_W-1:0] rom_q [0:ROM_N-1];    // [truncated][phase][tap]
   reg signed [WV_W-1:0] box_q [0:2*M-1];      // [truncated][tap]
   /*verilator coverage_on*/
-  // The whole ROM from one constant-function call, with lag_n, lag_r, lag_w and table_w written out
+  // Lagrange of order M - 1 (M <= 3) at phase ph, tap l, rounded half up or truncated to W
+  // fraction bits, the residual to the first tap of largest |n_l| so the M weights sum to 2^W (or
+  // in the table mode TABLE_BASE^l): the whole ROM from one constant-function call
   // (no nested calls): yosys 0.23 spends on each constant-function call time that grows with the
   // calls made before it, so a call per word (2 * 2^PHASE_W * M of them) is quadratic.
   function [ROM_N*WV_W-1:0] rom_image;
