@@ -196,6 +196,17 @@ module convolution_group #(
     end
   endfunction
 
+  // The last stage's result did not fit: saturated (or wrapped, with saturation off) in the i- and
+  // j-groups, clamped to the voxel range in the k-group (functional coverage only).
+  function clipped;
+    input signed [ACC_W-1:0] sum;
+    reg signed [ACC_W-1:0] r;
+    begin
+      r = (sum + ROUND_HALF) >>> SHIFT;
+      clipped = (TABLE_MODE == 0) && (fit(sum) != r);
+    end
+  endfunction
+
   // ---------------------------------------------------------------- the own element's folding delays
   wire [63:0] own_d_v, own_d_t, own_d_s, own_d_f;  // W0-D: the own element after its folding delays
   generate
@@ -241,6 +252,7 @@ module convolution_group #(
   reg [63:0] W0_c_v_q, W0_c_t_q, W0_c_s_q, W0_c_f_q;
   reg signed [16:0] sk0;
   reg [7:0] fl0;
+  reg c0_clip;
   integer l0;
   always @* begin
     c0_t = own_d_t;
@@ -268,8 +280,17 @@ module convolution_group #(
                   AXIS == 0 ? f_pi(c0_s) : AXIS == 1 ? f_pj(c0_s) : k_phase_q[15:0],
                   (neg_q && AXIS != 2) ? M - 1 : 0)
            * $signed(own_d_v[TAPV_W-1:0]);
+    c0_clip = (M == 1) && clipped(c0_v);
     if (M == 1) c0_v = fit(c0_v);
   end
+`ifdef VERILATOR
+  // Functional coverage (Verilator --coverage-user, the coverage configurations; Icarus and yosys
+  // do not see it): a live chain whose slot is disabled (outside the slots the frame computes, or
+  // in the k-group outside the volume), and a one-tap stage's result that did not fit.
+  wire [7:0] c0_enable = AXIS == 0 ? `F_EI : AXIS == 1 ? `F_EJ : `F_EK;
+  cover_disabled_slot: cover property (@(posedge clk_i) en_i && !start_i && (c0_f[7:0] & `F_LIVE) != 0 && (c0_f[7:0] & c0_enable) == 0);
+  cover_clipped: cover property (@(posedge clk_i) en_i && !start_i && c0_clip);
+`endif
   always @(posedge clk_i) begin
     if (start_i) begin
       W0_c_v_q <= 64'd0; W0_c_t_q <= 64'd0; W0_c_s_q <= 64'd0; W0_c_f_q <= `F_RESET;
@@ -365,6 +386,7 @@ module convolution_group #(
       // the multiply-add
       reg [63:0] n_t, n_f;
       reg signed [ACC_W-1:0] n_v;
+      reg n_clip;
       always @* begin
         n_t = c_t;
         n_f = c_f;
@@ -381,8 +403,20 @@ module convolution_group #(
                        AXIS == 0 ? f_pi(c_s) : AXIS == 1 ? f_pj(c_s) : k_phase_q[15:0],
                        (neg_q && AXIS != 2) ? M - 1 - s : s)
                 * $signed(tap_v[TAPV_W-1:0]);
+        n_clip = (s == M - 1) && clipped(n_v);
         if (s == M - 1) n_v = fit(n_v);
       end
+`ifdef VERILATOR
+      // Functional coverage (--coverage-user): the folding selector's choice for a live operand
+      // (folded: from the folding delays; left-folded: across the row's wrap), and the last
+      // stage's result that did not fit.
+      wire tap_live = (tap_f[7:0] & `F_LIVE) != 0;
+      if (AXIS != 2) begin : cover_folds
+        cover_folded: cover property (@(posedge clk_i) en_i && !start_i && tap_live && W_sel == 2'd1);
+        cover_left_folded: cover property (@(posedge clk_i) en_i && !start_i && tap_live && W_sel == 2'd2);
+      end
+      cover_clipped: cover property (@(posedge clk_i) en_i && !start_i && n_clip);
+`endif
       reg [63:0] W_c_v_q, W_c_t_q, W_c_s_q, W_c_f_q;  // W{s}-c
       always @(posedge clk_i) begin
         if (start_i) begin

@@ -80,11 +80,15 @@ foreach(_c ${_configs})
     message(FATAL_ERROR "rtl configuration ${_name}: ${_err}")
   endif()
   separate_arguments(_gl UNIX_COMMAND "${_g}")
-  # coverage: lines (toggle coverage of this core's wide element words, 3 M 64-bit lanes per link,
-  # made 400 MB of C++ for np8_m4_v64; see rtl/README.md)
+  # coverage 1: lines and the functional cover points (convolution_group.v's cover_*); 2: toggles
+  # besides (the element words' 64-bit fields make 62 MB of C++ for np2_m2_v32 and 400 MB for
+  # np8_m4_v64: only in a build of its own, scripts/rtl-coverage.sh --toggle; rtl/README.md)
   set(_extra "")
   if(_cov)
-    set(_extra --coverage-line)
+    set(_extra --coverage-line --coverage-user)
+  endif()
+  if(_cov EQUAL 2)
+    list(APPEND _extra --coverage-toggle)
   endif()
   # the table configuration's registers are read by name for Tables 1 and 2 (Verilator's scope API)
   if(_table)
@@ -94,7 +98,8 @@ foreach(_c ${_configs})
   verilate(ppconv_rtl SYSTEMC TRACE_FST
     PREFIX Vppconv_core_${_name} TOP_MODULE ppconv_core
     SOURCES ${PPCONV_RTL_SOURCES}
-    VERILATOR_ARGS -Wno-fatal -I${PROJECT_SOURCE_DIR}/rtl ${PROJECT_SOURCE_DIR}/rtl/ppconv.vlt ${_gl} ${PPCONV_VERILATOR_OPT} ${_extra})
+    VERILATOR_ARGS -Wno-fatal -I${PROJECT_SOURCE_DIR}/rtl ${PROJECT_SOURCE_DIR}/rtl/ppconv.vlt
+                   ${PROJECT_SOURCE_DIR}/rtl/ppconv_observe.vlt ${_gl} ${PPCONV_VERILATOR_OPT} ${_extra})
   # the lint of this configuration: -Wall with the waivers of rtl/ppconv.vlt prints nothing
   add_test(NAME rtl_lint_${_name}
     COMMAND ${VERILATOR_BIN} --lint-only -Wall -I${PROJECT_SOURCE_DIR}/rtl ${_gl} --top-module ppconv_core

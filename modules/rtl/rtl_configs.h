@@ -29,6 +29,20 @@ bool rtl_coverage_write(const std::string& path);
 // generate blocks as name[n], e.g. top.core.rtl.ppconv_core.pipe[0].i_group), `var` the signal, at most 64 bits; false if either is
 // not found. The tables read the table configuration's registers through it.
 bool rtl_peek(const std::string& scope, const std::string& var, uint64_t* value);
+// A signal of a verilated core found once and read every cycle (the signals rtl/ppconv_observe.vlt
+// makes readable in every configuration, or any in the table configuration): scope and var as
+// for rtl_peek; throws std::runtime_error naming the signal when it is not there.
+class RtlSignal {
+ public:
+  RtlSignal() = default;
+  RtlSignal(const std::string& scope, const std::string& var);
+  uint64_t get() const;
+  explicit operator bool() const { return data_ != nullptr; }
+
+ private:
+  const void* data_ = nullptr;
+  uint32_t bytes_ = 0;
+};
 // Every public scope's name, one a line (to find a name for rtl_peek).
 std::string rtl_scopes();
 // Lets the verilated cores trace (before they are built, if a run dumps waves).

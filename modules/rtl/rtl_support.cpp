@@ -4,6 +4,8 @@
 
 #include "modules/rtl/rtl_configs.h"
 
+#include <stdexcept>
+
 namespace ppconv::hw {
 
 bool rtl_coverage_write(const std::string& path) {
@@ -32,6 +34,25 @@ bool rtl_peek(const std::string& scope, const std::string& var, uint64_t* value)
   else if (bytes == 8) *value = *static_cast<const QData*>(d);
   else return false;
   return true;
+}
+
+RtlSignal::RtlSignal(const std::string& scope, const std::string& var) {
+  const VerilatedScope* sc = Verilated::threadContextp()->scopeFind(scope.c_str());
+  VerilatedVar* v = sc ? sc->varFind(var.c_str()) : nullptr;
+  if (!v || v->entSize() > 8)
+    throw std::runtime_error("rtl: no readable signal " + scope + "." + var +
+                             " in the verilated core (rtl/ppconv_observe.vlt names those kept readable)");
+  data_ = v->datap();
+  bytes_ = v->entSize();
+}
+
+uint64_t RtlSignal::get() const {
+  switch (bytes_) {
+    case 1: return *static_cast<const CData*>(data_);
+    case 2: return *static_cast<const SData*>(data_);
+    case 4: return *static_cast<const IData*>(data_);
+    default: return *static_cast<const QData*>(data_);
+  }
 }
 
 std::string rtl_scopes() {

@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   std::string table_fault;
   table->add_option("--fault", table_fault, "Table 3: measure with a fault of the catalogue injected");
   std::string table_level = "cycle";
-  table->add_option("--level", table_level, "Table 1: cycle (the SystemC core) or rtl (the Verilog core's registers)")
+  table->add_option("--level", table_level, "Tables 1 and 3: cycle (the SystemC core) or rtl (the Verilog core's registers)")
       ->capture_default_str();
 
   try {
@@ -276,11 +276,12 @@ int main(int argc, char** argv) {
       if (tf != ppconv::hw::FAULT_NONE && table_n != 3) throw ppconv::InputError(table_fault, "--fault", "only Table 3 measures a faulted design");
       if (table_level != "cycle" && table_level != "rtl")
         throw ppconv::InputError(table_level, "--level", "the tables run at the cycle or the rtl level");
-      if (table_level == "rtl" && table_n != 1)
-        throw ppconv::InputError(table_level, "--level", "only Table 1 is measured on the Verilog core so far");
+      if (table_level == "rtl" && table_n != 1 && table_n != 3)
+        throw ppconv::InputError(table_level, "--level",
+                                 "Tables 1 and 3 are measured on the Verilog core (Table 2 and Table 4 at the cycle level)");
       nlohmann::json t = table_n == 1   ? ppconv::table1(table_level == "rtl")
                          : table_n == 2 ? ppconv::table2()
-                         : table_n == 3 ? ppconv::table3(tV, tNp, tf)
+                         : table_n == 3 ? ppconv::table3(tV, tNp, tf, table_level == "rtl")
                                         : ppconv::table4(tm);
       if (table_json) std::printf("%s\n", t.dump(1).c_str());
       else {

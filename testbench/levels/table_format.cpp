@@ -35,13 +35,21 @@ std::string format_table(int n, const json& t) {
             "Note: at time 5, W0-D follows equation 12, (0 + 0 + 1) mod 4 puts v001 in bank 1: the row reads\n"
             "v301 v001 v101 v201; the copy of the paper prints v001 v101 v201 v301.\n";
   } else if (n == 3) {
-    os << "Table 3: delays measured on the elaborated design (units of T_m), beside the paper's formulas\n"
+    const bool rtl = !t.empty() && t[0].value("level", "") == "rtl";
+    os << "Table 3: delays measured on the elaborated design" << (rtl ? ", the Verilog core (rtl level)" : "")
+       << " (units of T_m), beside the paper's formulas\n"
           "(j-, k-delay: a chain's partial sum from stage 0 to stage 1, by its tag; left folding: what a tap waits on\n"
           " its path across the row's wrap beyond one that does not wrap; folding: an impulse through the folding-delay\n"
           " registers)\n";
     os << "   V  N_p | j-delay (V/N_p) | k-delay (V^2/N_p) | left folding (V/N_p) | folding (1)\n";
     for (const auto& r : t) {
-      char line[160];
+      char line[200];
+      if (r.contains("not_measured")) {
+        std::snprintf(line, sizeof line, "%4d %4d | not measured at the rtl level: %s\n", r["V"].get<int>(),
+                      r["Np"].get<int>(), r["not_measured"].get<std::string>().c_str());
+        os << line;
+        continue;
+      }
       std::snprintf(line, sizeof line, "%4d %4d | %6ld (%6d)  | %8ld (%8ld) | %8ld (%6d)      | %3ld (1)\n", r["V"].get<int>(),
                     r["Np"].get<int>(), r["j_delay"].get<long>(), r["formula"]["j_delay"].get<int>(),
                     r["k_delay"].get<long>(), r["formula"]["k_delay"].get<long>(), r["left_folding_delay"].get<long>(),

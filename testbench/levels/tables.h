@@ -23,7 +23,10 @@ namespace ppconv {
 nlohmann::json table1(bool rtl = false);
 nlohmann::json table2();
 // One configuration, or the sweep V in {4, 8, 16, 32, 64, 256}, N_p in {1, 2, 4, 8, 16}, N_p <= V.
-nlohmann::json table3(int V = 0, int Np = 0, hw::Fault fault = hw::FAULT_NONE);
+// rtl: measured on the verilated Verilog core, each row on the first built configuration with its
+// N_p, sides up to V and M >= 2 (the delays do not depend on M); a row no configuration serves
+// says so ("not_measured") instead of its delays.
+nlohmann::json table3(int V = 0, int Np = 0, hw::Fault fault = hw::FAULT_NONE, bool rtl = false);
 // The delays of a volume of other extents: the j-delay is its row period, the k-delay its slice period.
 nlohmann::json table3_extents(std::array<int, 3> dims, int Np);
 // whole_frame: also the largest V whose whole frame fits (the tlm level's timing, a few seconds).

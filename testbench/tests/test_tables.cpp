@@ -73,6 +73,43 @@ TEST(Table3, DelaysMeasuredOnTheSignalsAreThePapersForTheSweep) {
   }
 }
 
+// Table 3 measured on the Verilog core (its flags registers and folding selectors, the signals
+// rtl/ppconv_observe.vlt keeps readable): every row a built configuration serves is the paper's,
+// and the measurement equals the SystemC cycle core's, field for field (the tap delays of every
+// path included); the rows no configuration serves say so.
+TEST(Table3, OnTheVerilogCoreTheDelaysAreThePapersAndTheCycleLevels) {
+  const json t = table3(0, 0, hw::FAULT_NONE, true);
+  EXPECT_EQ(t.size(), 27u);
+  int measured = 0;
+  for (const auto& r : t) {
+    const long V = r["V"], Np = r["Np"];
+    EXPECT_EQ(r["level"], "rtl");
+    if (r.contains("not_measured")) continue;
+    ++measured;
+    EXPECT_EQ(r["j_delay"].get<long>(), V / Np) << "the j-delay is V/N_p at V " << V << " N_p " << Np;
+    EXPECT_EQ(r["k_delay"].get<long>(), V * V / Np) << "the k-delay is V^2/N_p at V " << V << " N_p " << Np;
+    EXPECT_EQ(r["left_folding_delay"].get<long>(), V / Np) << "the left-folding delay is V/N_p at V " << V;
+    EXPECT_EQ(r["folding_delay"].get<long>(), 1) << "the folding delay is 1 at V " << V << " N_p " << Np;
+    EXPECT_TRUE(r["tap_paths_consistent"].get<bool>()) << "V " << V << " N_p " << Np;
+    if (r["M"] == 3) {  // the cycle level measures with lagrange3: the same paths, the same delays
+      const json c = table3(int(V), int(Np))[0];
+      for (const char* f : {"j_delay", "k_delay", "left_folding_delay", "left_folding_delay_j_group", "folding_delay",
+                            "folding_delay_tap_paths", "tap_delays_i_group", "row_cycles", "slice_cycles", "ext_i"})
+        EXPECT_EQ(r[f], c[f]) << f << " at V " << V << " N_p " << Np << ": rtl " << r[f] << ", cycle " << c[f];
+    }
+  }
+  // the default build's configurations serve N_p 2 (V <= 32), 4 (V <= 256) and 8 (V 8 to 64)
+  EXPECT_GE(measured, 14);
+}
+
+// On the Verilog core too a faulted delay line shows in its column (the FAULT register).
+TEST(Table3, OnTheVerilogCoreAFaultedDelayLineShowsInItsColumn) {
+  EXPECT_EQ(table3(16, 4, hw::FAULT_FOLDING_LONG, true)[0]["folding_delay"], 2);
+  EXPECT_EQ(table3(16, 4, hw::FAULT_J_DELAY_LONG, true)[0]["j_delay"], 5);
+  EXPECT_EQ(table3(16, 4, hw::FAULT_K_DELAY_SHORT, true)[0]["k_delay"], 63);
+  EXPECT_EQ(table3(16, 4, hw::FAULT_LEFT_FOLDING_LONG, true)[0]["left_folding_delay"], 5);
+}
+
 // The measurement can fail: each delay line one cycle too long shows in its column.
 TEST(Table3, AFaultedDelayLineShowsInItsColumn) {
   EXPECT_EQ(table3(16, 4, hw::FAULT_FOLDING_LONG)[0]["folding_delay"], 2);
