@@ -73,6 +73,8 @@ module convolution_group #(
   reg signed [WV_W-1:0] rom_q [0:ROM_N-1];    // [truncated][phase][tap]
   reg signed [WV_W-1:0] box_q [0:2*M-1];      // [truncated][tap]
   /*verilator coverage_on*/
+  // (rom_image is a constant function, run at elaboration: no run-time coverage to count)
+  /*verilator coverage_off*/
   // Lagrange of order M - 1 (M <= 3) at phase ph, tap l, rounded half up or truncated to W
   // fraction bits, the residual to the first tap of largest |n_l| so the M weights sum to 2^W (or
   // in the table mode TABLE_BASE^l): the whole ROM from one constant-function call
@@ -117,6 +119,7 @@ module convolution_group #(
             end
     end
   endfunction
+  /*verilator coverage_on*/
   localparam [ROM_N*WV_W-1:0] ROM_IMAGE = rom_image(0);
   integer ri, rl, rt;
   initial begin

@@ -77,37 +77,44 @@ verilator_coverage -write "$out/merged.dat" "$out"/*.dat
 verilator_coverage --annotate "$out/annotated" --annotate-min 1 "$out/merged.dat" | tee "$out/summary.txt"
 # the functional counts: each cover point summed over the pipelines and stages of a group, and
 # the principal axes and slice orders the runs rendered (from their reports)
-python3 - "$out/merged.dat" "$out/runs.tsv" > "$out/functional.tsv" <<'PY'
-import collections, re, sys
-counts = collections.Counter()
-places = collections.Counter()
-toggles = [0, 0]
-for line in open(sys.argv[1], encoding="latin-1"):
-    m = re.match(r"C '(.*)' (\d+)$", line.rstrip("\n"))
-    if not m:
+python3 - "$out/runs.tsv" "$out"/*.dat > "$out/functional.tsv" <<'PY'
+import collections, os, re, sys
+# each run's own file (the merged one wildcards the hierarchy across configurations); Verilator
+# already sums the pipelines (pipe[*]); a point's group is its module variant's ("page"), named
+# by the points of that variant whose hierarchy still holds it
+counts, places, toggles = collections.Counter(), collections.Counter(), [0, 0]
+for path in sys.argv[2:]:
+    if os.path.basename(path) == "merged.dat":
         continue
-    f = dict(kv.split("\x02", 1) for kv in m.group(1).split("\x01") if "\x02" in kv)
-    n = int(m.group(2))
-    if f.get("page", "").startswith("v_toggle"):
-        toggles[0] += 1
-        toggles[1] += n > 0
-        continue
-    if not f.get("page", "").startswith("v_user"):
-        continue
-    h = f.get("h", "")
-    g = re.search(r"\.([ijk])_group", h)
-    key = (f.get("o", "?").split(".")[-1] or h.split(".")[-1], g.group(1) + "_group" if g else "-")
-    counts[key] += n
-    places[key] += 1
-print("cover_point\tgroup\tplaces\tcount")
+    entries, group_of = [], {}
+    for line in open(path, encoding="latin-1"):
+        m = re.match(r"C '(.*)' (\d+)$", line.rstrip("\n"))
+        if not m:
+            continue
+        f = dict(kv.split("\x02", 1) for kv in m.group(1).split("\x01") if "\x02" in kv)
+        n, page = int(m.group(2)), f.get("page", "")
+        if page.startswith("v_toggle"):
+            toggles[0] += 1
+            toggles[1] += n > 0
+        if not page.startswith("v_user"):
+            continue
+        g = re.search(r"\.([ijk])_group", f.get("h", ""))
+        if g:
+            group_of[page] = g.group(1) + "_group"
+        entries.append((f.get("o", "?"), page, n))
+    for name, page, n in entries:
+        key = (name, group_of.get(page, "?"))
+        counts[key] += n
+        places[key] += 1
+print("cover_point\tgroup\tpoints_x_runs\tcount")
 for key in sorted(counts):
     print(f"{key[0]}\t{key[1]}\t{places[key]}\t{counts[key]}")
-seen = collections.Counter(row.split("\t")[2] for row in list(open(sys.argv[2]))[1:])
-for axis in ("i", "j", "k"):
+seen = collections.Counter(row.split("\t")[2] for row in list(open(sys.argv[1]))[1:])
+for axis in ("x", "y", "z"):
     for order in ("+", "-"):
-        print(f"principal_axis_order\t{axis}{order}\t-\t{seen.get(axis + order, 0)}")
+        print(f"principal_axis_and_slice_order\t{axis}{order}\truns\t{seen.get(axis + order, 0)}")
 if toggles[0]:
-    print(f"toggle_points\t-\t{toggles[0]}\t{toggles[1]}")
+    print(f"toggle_points_covered\t-\t{toggles[0]}\t{toggles[1]}")
 PY
 column -t -s $'\t' "$out/functional.tsv"
 echo "rtl-coverage: $n runs; per-run table $out/runs.tsv; annotated sources $out/annotated/"
