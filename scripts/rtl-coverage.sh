@@ -83,9 +83,9 @@ import collections, os, re, sys
 # already sums the pipelines (pipe[*]); a point's group is its module variant's ("page"), named
 # by the points of that variant whose hierarchy still holds it
 counts, places, toggles = collections.Counter(), collections.Counter(), [0, 0]
+tblock = collections.defaultdict(lambda: [0, 0])
 for path in sys.argv[2:]:
-    if os.path.basename(path) == "merged.dat":
-        continue
+    merged = os.path.basename(path) == "merged.dat"  # the toggles: from the merged file
     entries, group_of = [], {}
     for line in open(path, encoding="latin-1"):
         m = re.match(r"C '(.*)' (\d+)$", line.rstrip("\n"))
@@ -93,10 +93,13 @@ for path in sys.argv[2:]:
             continue
         f = dict(kv.split("\x02", 1) for kv in m.group(1).split("\x01") if "\x02" in kv)
         n, page = int(m.group(2)), f.get("page", "")
-        if page.startswith("v_toggle"):
+        if page.startswith("v_toggle") and merged:
+            block = page.split("/", 1)[1].split("__")[0]
             toggles[0] += 1
             toggles[1] += n > 0
-        if not page.startswith("v_user"):
+            tblock[block][0] += 1
+            tblock[block][1] += n > 0
+        if merged or not page.startswith("v_user"):
             continue
         g = re.search(r"\.([ijk])_group", f.get("h", ""))
         if g:
@@ -106,7 +109,7 @@ for path in sys.argv[2:]:
         key = (name, group_of.get(page, "?"))
         counts[key] += n
         places[key] += 1
-print("cover_point\tgroup\tpoints_x_runs\tcount")
+print("cover_point\tgroup\tpoints_x_runs\tcount")  # (toggles: block, points, points toggled)
 for key in sorted(counts):
     print(f"{key[0]}\t{key[1]}\t{places[key]}\t{counts[key]}")
 seen = collections.Counter(row.split("\t")[2] for row in list(open(sys.argv[1]))[1:])
@@ -114,7 +117,9 @@ for axis in ("x", "y", "z"):
     for order in ("+", "-"):
         print(f"principal_axis_and_slice_order\t{axis}{order}\truns\t{seen.get(axis + order, 0)}")
 if toggles[0]:
-    print(f"toggle_points_covered\t-\t{toggles[0]}\t{toggles[1]}")
+    for block in sorted(tblock):
+        print(f"toggle_points_toggled\t{block}\t{tblock[block][0]}\t{tblock[block][1]}")
+    print(f"toggle_points_toggled\tall\t{toggles[0]}\t{toggles[1]}")
 PY
 column -t -s $'\t' "$out/functional.tsv"
 echo "rtl-coverage: $n runs; per-run table $out/runs.tsv; annotated sources $out/annotated/"

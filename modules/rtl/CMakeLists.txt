@@ -18,7 +18,8 @@ set(PPCONV_RTL_SLOW_CONFIGS
   "np4_m2_v256:4:2:256:512:8:default:0:0"
   "np4_m3_v64n:4:3:64:128:8:narrow:0:1"
   "np8_m3_v256:8:3:256:512:8:default:0:0"
-  "np2_m4_v32n:2:4:32:64:16:narrow:0:1")
+  "np2_m4_v32n:2:4:32:64:16:narrow:0:1"
+  "np4_m3_v64s:4:3:64:128:8:saturating:0:1")
 option(PPCONV_RTL_SLOW "verilate the regression's further configurations (CTest label rtl-slow)" OFF)
 set(PPCONV_RTL_CONFIGS "" CACHE STRING "further rtl configurations, NAME:PIPELINES:TAPS:MAX_SIDE:MAX_BASE:VOXEL_BITS:FORMATS:TABLE_MODE:COVERAGE;...")
 set(PPCONV_VERILATOR_OPT "-O3;--x-assign;fast;--x-initial;fast" CACHE STRING "Verilator's optimisation options for the rtl level")

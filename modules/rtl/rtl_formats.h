@@ -1,7 +1,9 @@
 // ppconv — the format sets the Verilog core is built with (a description, no arithmetic): the
 // defaults, and a narrow set that truncates, wraps and keeps fewer bits everywhere, so that the
-// regression covers the other rounding and overflow modes. A scene selects the narrow set with the
-// same format.* keys (README "The rtl level").
+// regression covers the other rounding and overflow modes, and a saturating set (the defaults with
+// 13-bit stage registers, narrower than lagrange3's overshoot of a 0/255 checkerboard needs) so
+// that the stages' saturation, and the fault that turns it off, are reached. A scene selects a
+// set with the same format.* keys (README "The rtl level").
 #pragma once
 #include <cstring>
 
@@ -21,6 +23,10 @@ inline bool rtl_formats(const char* name, Formats& f) {
     f.alpha_bits = 12;
     f.rounding = Rounding::truncate;
     f.saturate = false;
+    return true;
+  }
+  if (std::strcmp(name, "saturating") == 0) {
+    f.stage_width = 13;
     return true;
   }
   return false;

@@ -1,6 +1,6 @@
 // The rtl level on the configurations the default build leaves out (cmake -DPPCONV_RTL_SLOW=ON,
 // CTest label rtl-slow): one pipeline and one tap, lagrange2 and N_p = 8 with lagrange3 at 256^3,
-// the narrow formats on four pipelines, 16-bit voxels; each run in lock-step with the SystemC
+// the narrow formats on four pipelines, 16-bit voxels, the saturating formats; each run in lock-step with the SystemC
 // cycle core and bit-exact against golden-fixed.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -78,4 +78,22 @@ TEST(RtlSlow, SixteenBitVoxelsFourTaps) {
                                               kNarrow)),
                "np2_m4_v32n");
   std::filesystem::remove(path);
+}
+
+// The stages' saturation on the Verilog core: 13-bit stage registers (the saturating format set)
+// under lagrange3's overshoot of a 0/255 checkerboard. Clean, it is bit-exact in lock-step; with
+// the saturation-off fault (the FAULT register) the stages wrap and the cross-check fails.
+TEST(RtlSlow, SaturationIsReachedAndItsFaultFails) {
+  const std::vector<std::string> sets = {"format.stage_bits=13"};
+  expect_clean(rtl_run("builtin:saturated", sets), "np4_m3_v64s");
+  const json f = in_child([&] {
+    Prepared p = prepare(load_scene("builtin:saturated", sets));
+    CycleOptions o;
+    o.core = "rtl";
+    o.fault = hw::FAULT_SATURATION_OFF;
+    const CycleResult r = run_cycle_level(p, o);
+    return json{{"mismatch", r.mismatch}, {"config", r.rtl_config}};
+  });
+  EXPECT_EQ(f["config"], "np4_m3_v64s");
+  EXPECT_TRUE(f["mismatch"].get<bool>()) << "saturation-off went unnoticed at the rtl level";
 }
