@@ -41,6 +41,7 @@ include(GoogleTest)
 #   testbench/levels      the level runners, the host, the monitors, the tables
 #   testbench/volpack     VolPack as an outside reference
 #   testbench/frontend    scenes, outputs, the command line, the benchmarks
+#   testbench/regress     ppconv regress: regression matrices, run locally or on Slurm
 #   testbench/tests       the tests
 add_subdirectory(modules)
 add_subdirectory(modules/rtl)
@@ -51,4 +52,5 @@ add_subdirectory(testbench/cosim)
 add_subdirectory(testbench/levels)
 add_subdirectory(testbench/volpack)
 add_subdirectory(testbench/frontend)
+add_subdirectory(testbench/regress)
 add_subdirectory(testbench/tests)

@@ -9,12 +9,14 @@
 #include <iostream>
 
 #include "golden/error.h"
+#include "frontend/estimate.h"
 #include "frontend/image_io.h"
 #include "frontend/render.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
 #include "levels/tables.h"
 #include "modules/register_map.h"
+#include "regress/command.h"
 
 namespace {
 
@@ -68,6 +70,24 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
       std::printf("vs golden-float  max_abs %.3g  rmse %.3g  psnr %s dB\n", r.vs_float->max_abs, r.vs_float->rmse,
                   std::isfinite(r.vs_float->psnr_db) ? std::to_string(r.vs_float->psnr_db).c_str() : "inf");
     std::printf("outputs       %s/{final.exr,baseplane.exr,final.png,report.json}\n", out.c_str());
+  }
+  return 0;
+}
+
+// render --estimate: the run's cycles, time and memory, before it starts (frontend/estimate.h).
+int cmd_estimate(const std::string& scene_arg, std::string level, const std::vector<std::string>& sets, bool json) {
+  using namespace ppconv;
+  const Scene scene = load_scene(scene_arg, sets);
+  if (level.empty()) level = scene.render.level;
+  const Prepared p = prepare(scene);
+  nlohmann::json j = estimate_run(p, level).to_json();
+  j["scene"] = scene.file;
+  if (json) {
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("level         %s\nscene         %s\ncycles        %s\ntime          %.3g s (estimate)\nmemory        %.1f MB (estimate)\n",
+                level.c_str(), scene.file.c_str(), j["cycles"].dump().c_str(), j["time_s"].get<double>(),
+                double(j["memory_bytes"].get<uint64_t>()) / 1e6);
   }
   return 0;
 }
@@ -134,6 +154,9 @@ int main(int argc, char** argv) {
   render->add_option("--coverage", coverage,
                      "rtl level: write Verilator's line coverage of the core to FILE (coverage.dat; the configurations "
                      "built with coverage, ppconv rtl-configs)");
+  bool estimate = false, estimate_json = false;
+  render->add_flag("--estimate", estimate, "print the run's cycles, wall time and peak memory, estimated before it starts; render nothing");
+  render->add_flag("--json", estimate_json, "with --estimate: one JSON object {level, cycles, voxels, time_s, memory_bytes, scene}");
   auto* rtl_configs = app.add_subcommand("rtl-configs", "List the Verilog core's configurations this build verilated");
 
   auto* vectors = app.add_subcommand("vectors", "Write a vector folder of the Verilog core's ports for SCENE (one "
@@ -171,6 +194,9 @@ int main(int argc, char** argv) {
   std::string table_level = "cycle";
   table->add_option("--level", table_level, "Table 1: cycle (the SystemC core) or rtl (the Verilog core's registers)")
       ->capture_default_str();
+
+  ppconv::regress::RegressCli regress_opt;
+  auto* regress = ppconv::regress::add_regress_command(app, regress_opt);
 
   try {
     app.parse(argc, argv);
@@ -230,6 +256,8 @@ int main(int argc, char** argv) {
         throw ppconv::InputError(waves, copt.waves.scopes.empty() ? "--waves-window" : "--waves-scope",
                                  "the rtl level dumps the whole Verilog core for the whole run (Verilator's SystemC "
                                  "tracer); choose the signals in GTKWave (the .gtkw beside the dump groups them)");
+      if (estimate_json && !estimate) throw ppconv::InputError("render", "--json", "belongs to --estimate");
+      if (estimate) return cmd_estimate(scene, level, sets, estimate_json);
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
       return cmd_render(scene, level, out, sets, threads, quiet, copt);
     }
@@ -252,6 +280,7 @@ int main(int argc, char** argv) {
                   j["cycles"].dump().c_str(), j["configuration"].get<std::string>().c_str());
       return 0;
     }
+    if (*regress) return ppconv::regress::run_regress(regress_opt);
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());
       return 0;
