@@ -34,7 +34,7 @@ trap cleanup EXIT
 
 passed=0
 failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
+ok() { echo "ok   $1 [${SECONDS} s]"; passed=$((passed + 1)); }
 fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
 
 t0=$(date +%s.%N)
@@ -75,12 +75,12 @@ EOF
   ok "--junit: 42 tests, 0 failures" || fail "--junit"
 [ "$(ls "$T/slurm/shards" | wc -l)" -eq 4 ] && ok "4 shards recorded their state" || fail "shard states" "$(ls "$T/slurm/shards")"
 
-# A killed task: the 256^3 run (the slowest, shard 0) is cancelled while it runs.
+# A killed task: the 192^3 run (the slowest, shard 0) is cancelled while it runs.
 M=$here/testbench/regress/tests/kill.toml
 "$PPCONV" regress "$M" --out "$T/kill" --slurm --shards 3 >"$T/kill.txt" 2>&1 || fail "submit the kill matrix" "$(cat "$T/kill.txt")"
 job=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['submissions'][-1]['job_id'])" "$T/kill/plan.json")
 for _ in $(seq 300); do
-  [ -s "$T/kill/shards/1-0.json" ] && grep -q running "$T/kill/shards/1-0.json" && [ -d "$T/kill/runs/fig11a,cycle,size=256" ] && break
+  [ -s "$T/kill/shards/1-0.json" ] && grep -q running "$T/kill/shards/1-0.json" && [ -d "$T/kill/runs/fig11a,cycle,size=192" ] && break
   sleep 0.1
 done
 sleep 0.5
@@ -92,7 +92,7 @@ done
 "$PPCONV" regress --collect "$T/kill" >"$T/collect.txt" 2>&1
 rc=$?
 [ $rc -eq 1 ] && ok "collect after a cancelled task exits 1" || fail "collect after a cancelled task exits $rc" "$(cat "$T/collect.txt")"
-grep -q "^MISSING .*fig11a,cycle,size=256 .*shard 0 of submission 1 (slurm job ${job}_0) was killed by SIGTERM" "$T/collect.txt" &&
+grep -q "^MISSING .*fig11a,cycle,size=192 .*shard 0 of submission 1 (slurm job ${job}_0) was killed by SIGTERM" "$T/collect.txt" &&
   ok "the cancelled shard's run: missing, the shard killed by SIGTERM" || fail "the cancelled shard's run" "$(cat "$T/collect.txt")"
 [ "$(grep -c '^pass ' "$T/collect.txt")" -eq 2 ] && ok "the other shards' runs summarised (2 passed)" ||
   fail "the other shards' runs" "$(cat "$T/collect.txt")"
@@ -106,7 +106,7 @@ grep -q "2 passed runs kept, 1 failed or missing runs run again" "$T/resub.txt" 
   fail "what the resubmission reran" "$(head -3 "$T/resub.txt")"
 python3 -c "
 import json,sys; p=json.load(open(sys.argv[1])); s=p['submissions'][-1]
-assert s['number']==2 and list(s['shard_of'])==['fig11a,cycle,size=256'], s" "$T/kill/plan.json" &&
+assert s['number']==2 and list(s['shard_of'])==['fig11a,cycle,size=192'], s" "$T/kill/plan.json" &&
   ok "submission 2 holds the one run" || fail "submission 2"
 
 echo "$passed passed, $failed failed"

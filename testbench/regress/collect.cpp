@@ -46,9 +46,10 @@ std::string fixed(double v, int p) {
 // Why a run of submission `s`, shard k has no result.
 std::string missing_reason(const std::string& out, const Submission& s, int k) {
   const json st = read_json(shard_path(out, s.number, k));
-  std::string who = "shard " + std::to_string(k) + " of submission " + std::to_string(s.number);
+  std::string who = s.mode == "local" ? "the local run (submission " + std::to_string(s.number) + ")"
+                                      : "shard " + std::to_string(k) + " of submission " + std::to_string(s.number);
   std::string log;
-  if (s.mode == "slurm") {
+  if (s.mode == "slurm" && !s.job_id.empty()) {
     who += " (slurm job " + s.job_id + "_" + std::to_string(k) + ")";
     log = "; its log: " + (fs::path(out) / "slurm" / (std::to_string(s.number) + "-" + std::to_string(k) + ".out")).string();
   }

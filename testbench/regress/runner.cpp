@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -67,6 +68,7 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
   if (pid < 0) return -1;
   if (pid == 0) {
     setpgid(0, 0);  // its own process group: a time limit stops it and everything it forked
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // and it does not outlive a runner killed with SIGKILL
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

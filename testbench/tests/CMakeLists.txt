@@ -10,6 +10,9 @@
 #   rtl     the Verilog core: verilated (lock-step, cross-check, faults, vectors), linted, under Icarus
 #   rtl-slow  the Verilog core's further configurations (cmake -DPPCONV_RTL_SLOW=ON); not in the
 #           default build; scripts/test.sh -L rtl-slow
+#   regress ppconv regress: the small matrix (regress/small.toml), its failures, shards and bad input
+#   slurm   ppconv regress --slurm on a one-node Slurm cluster it starts (skipped unless root with
+#           slurm-wlm and munge installed)
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -53,3 +56,14 @@ set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
+
+# ppconv regress (testbench/regress): the project's small co-simulation matrix, in the default suite
+# (its JUnit file is left in build/regress/small/junit.xml); the command's failures, shards and
+# bad input; and the same matrix as a Slurm job array on a cluster the test starts and stops.
+add_test(NAME regress_small COMMAND $<TARGET_FILE:ppconv> regress ${PROJECT_SOURCE_DIR}/regress/small.toml
+         --out ${PROJECT_BINARY_DIR}/regress/small --fresh --jobs 2 --quiet)
+set_tests_properties(regress_small PROPERTIES TIMEOUT 600 LABELS regress)
+add_test(NAME regress_cli COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-regress.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(regress_cli PROPERTIES TIMEOUT 600 LABELS regress)
+add_test(NAME regress_slurm COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
