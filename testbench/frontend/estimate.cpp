@@ -15,10 +15,11 @@ namespace ppconv {
 namespace {
 
 // The time and memory models' constants, fitted to this machine's measurements (2 shared cores,
-// 2026-12-19; README "The regression"): per-voxel and per-cycle costs of each level, from the
-// report.json (wall_s, peak_rss_bytes) of runs of the Fig. 11 scenes and the demo at 32^3-128^3
-// with N_p 1-16. They order runs by cost and size time limits; they are not promises.
-constexpr double kStartS = 0.05;                // the process, the scene, the warp
+// 2026-12-19): per-voxel and per-cycle costs of each level, from the result.json (wall_s,
+// max_rss_bytes) of the runs of regress/cosim.toml (16^3-64^3, N_p 1-16, transparent-deep) and a
+// 256^3 cycle-level frame (fig11a: 4.2 M cycles, 6.9 s of CPU, 226 MB). They order runs by cost
+// and size time limits; they are not promises (a loaded machine takes longer).
+constexpr double kStartS = 0.2;                 // the process, the scene, the warp to the final image
 constexpr double kFloatPerVoxelS = 30e-9;       // golden-float (the comparison every render makes)
 constexpr double kFixedPerVoxelS = 120e-9;      // golden-fixed (the cross-check's reference)
 constexpr double kRayPerSampleS = 40e-9;        // the ray caster, per sample along a ray
@@ -29,8 +30,9 @@ constexpr double kCyclePerCycleS = 0.35e-6;     // the cycle level: per cycle ..
 constexpr double kCyclePerPipeCycleS = 0.22e-6; //   ... and per pipeline-cycle
 constexpr double kRtlPerCycleS = 1.2e-6;        // the verilated core, per cycle ...
 constexpr double kRtlPerPipeCycleS = 0.5e-6;    //   ... and per pipeline-cycle (the cycle core beside it when --lockstep)
-constexpr double kBaseRss = 24e6;               // the process before the volume
-constexpr double kElementBytes = 48;            // a delay line's element (the cycle level's struct)
+constexpr double kBaseRss = 14e6;               // the process before the volume
+constexpr double kVolumeCopies = 6;             // the golden renderers' working copies of the volume
+constexpr double kElementBytes = 24;            // a delay line's element (the cycle level's struct)
 
 long frame_cycles(const Prepared& p, const hw::CoreParams& params) {
   FrameSpec fs;
@@ -78,7 +80,7 @@ Estimate estimate_run(const Prepared& p, const std::string& level) {
   const double vol_bytes = double(p.volume.data.size()) * sizeof(uint16_t);
   double t = kStartS + kFloatPerVoxelS * vox;  // every render compares with golden-float
   // golden-float's and golden-fixed's base planes (4 floats or accumulators a pixel), the images
-  double mem = kBaseRss + vol_bytes + 2 * base_px * 16 + 3 * image_px * 16;
+  double mem = kBaseRss + kVolumeCopies * vol_bytes + 2 * base_px * 16 + 3 * image_px * 16;
   hw::CoreParams params = p.cfg.core;
   if (level == "rtl") {
     const RtlChoice ch = select_rtl_config({&p}, std::max(p.fz.base_w, p.fz.base_h), false);

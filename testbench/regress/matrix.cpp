@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "golden/error.h"
 #include "levels/levels.h"
 #include "modules/register_map.h"
+#include "modules/rtl/rtl_configs.h"
 
 namespace ppconv::regress {
 
@@ -132,6 +134,8 @@ struct Rule {
 
 // ---- expectations ---------------------------------------------------------------------------
 
+fs::path g_matrix_dir;  // the matrix's folder, for table_file (set by load_matrix)
+
 void read_expect(const std::string& file, const std::string& field, const toml::table& t, Expect& e,
                  const std::set<std::string>& skip = {}) {
   for (auto&& [k, v] : t) {
@@ -171,6 +175,22 @@ void read_expect(const std::string& file, const std::string& field, const toml::
       if (!s || (*s != "tlm" && *s != "cycle" && *s != "rtl") || std::find(L.begin(), L.end(), *s) == L.end())
         throw InputError(file, f, "expects the level whose cycles must be equal: tlm, cycle or rtl" + where(v));
       e.cycles_equal_level = *s;
+    } else if (key == "table_file") {
+      // a JSON list (e.g. vectors/table1/expected.json), relative to the matrix: every entry must be in the table
+      const auto p = v.value<std::string>();
+      if (!p) throw InputError(file, f, "expects a path to a JSON list of entries" + where(v));
+      fs::path tp(*p);
+      if (tp.is_relative()) tp = g_matrix_dir / tp;
+      std::ifstream in(tp);
+      json arr;
+      try {
+        if (in) arr = json::parse(in);
+      } catch (const std::exception&) {
+        arr = nullptr;
+      }
+      if (!arr.is_array() || arr.empty())
+        throw InputError(file, f, "'" + tp.string() + "' is not a readable JSON list of entries" + where(v));
+      e.table = arr;
     } else if (key == "table") {
       const auto* a = v.as_array();
       if (!a) throw InputError(file, f, "expects an array of tables (the entries the table must hold)" + where(v));
@@ -192,7 +212,7 @@ void read_expect(const std::string& file, const std::string& field, const toml::
     } else {
       throw InputError(file, f,
                        "unknown expectation (expected bit_exact, psnr_min_db, cycles, cycles_equal_level, "
-                       "fault_caught, exit_status, table, time_limit_s)" + where(v));
+                       "fault_caught, exit_status, table, table_file, time_limit_s)" + where(v));
     }
   }
 }
@@ -496,6 +516,7 @@ Matrix load_matrix(const std::string& path) {
     throw InputError(path, "toml", os.str());
   }
   const fs::path dir = fs::absolute(fs::path(path)).parent_path();
+  g_matrix_dir = dir;
   m.name = fs::path(path).stem().string();
   std::optional<double> default_limit;
   auto read_limit = [&](const toml::node& v, const std::string& field) {
@@ -609,6 +630,7 @@ Matrix load_matrix(const std::string& path) {
                                         where(*v));
         }
       }
+      if (r.kind == "render" && !r.axes.count("fault")) r.axes["fault"] = "none";  // as an axis run without a fault
       if (r.kind == "table") {
         if (!r.scene.empty() || !r.level.empty() || !r.sets.empty() || !r.fault.empty())
           throw InputError(path, field, "a table run takes table, args, name and expect only");
@@ -654,8 +676,15 @@ Matrix load_matrix(const std::string& path) {
       if (r.expect.bit_exact || r.expect.psnr_min_db || r.expect.cycles || r.expect.cycles_estimate ||
           r.expect.cycles_equal_level || r.expect.fault_caught)
         throw InputError(path, field + ".expect", what + "a table run checks exit_status and table only");
-      r.est_time_s = r.table == 4 ? 20 : r.table == 3 ? (r.table_args.empty() ? 15 : 1) : 1;
+      r.est_time_s = r.table == 4 ? 40 : r.table == 3 ? (r.table_args.empty() ? 8 : 0.2) : 0.2;  // measured (cosim.toml)
       r.est_memory_bytes = 200u << 20;
+      // Table 1 from the Verilog core needs its table configuration verilated
+      for (size_t a = 0; a + 1 < r.table_args.size(); ++a)
+        if (r.table_args[a] == "--level" && r.table_args[a + 1] == "rtl") {
+          bool built = false;
+          for (const auto& c : hw::rtl_configs()) built |= c.table_mode;
+          if (!built) r.skip = "no verilated table-mode configuration in this build (table_np4_m3_v4)";
+        }
       continue;
     }
     if (!r.expect.table.is_null()) throw InputError(path, field + ".expect.table", what + "only a table run has a table");
@@ -717,7 +746,12 @@ Matrix load_matrix(const std::string& path) {
       r.est_memory_bytes = e.memory_bytes;
       r.est_cycles = e.cycles;
       if (e.rtl_configuration.rfind("none: ", 0) == 0)
-        r.skip = "no verilated configuration of this build serves it (" + e.rtl_configuration.substr(6) + ")";
+      {
+        std::string why = e.rtl_configuration.substr(6);
+        for (auto& c : why)
+          if (c == '\n') c = ' ';
+        r.skip = "no verilated configuration of this build serves it (" + why + ")";
+      }
     } catch (const InputError& e) {
       throw InputError(path, field, what + e.what());
     }
