@@ -290,8 +290,14 @@ int run_regress(const RegressCli& o) {
   try {
     job = slurm_submit(out, exe, m.name, s.number, s.shards, so, &ended);
   } catch (const std::exception& e) {
+    // nothing was submitted: leave the folder as it was (a new one: removed again)
     plan.submissions.pop_back();
-    write_plan(out, plan);
+    if (plan.submissions.empty()) {
+      for (const char* sub : {"plan.json", "slurm", "shards", "runs"}) fs::remove_all(fs::path(out) / sub, ec);
+      if (fs::is_empty(out, ec)) fs::remove(out, ec);
+    } else {
+      write_plan(out, plan);
+    }
     throw InputError(o.matrix, "--slurm", e.what());
   }
   plan.submissions.back().job_id = job;

@@ -245,6 +245,19 @@ json evaluate(const Run& r, const std::string& dir, int exit_status, int term_si
   return res;
 }
 
+namespace {
+// MemAvailable (bytes), 0 when unknown
+uint64_t mem_available() {
+  std::ifstream in("/proc/meminfo");
+  std::string k;
+  uint64_t v = 0;
+  std::string unit;
+  while (in >> k >> v >> unit)
+    if (k == "MemAvailable:") return v * 1024;
+  return 0;
+}
+}  // namespace
+
 bool execute(const std::vector<Run>& runs_in, const RunnerOptions& opt, int* signal_out) {
   std::vector<const Run*> queue;
   for (const auto& r : runs_in)
@@ -263,9 +276,13 @@ bool execute(const std::vector<Run>& runs_in, const RunnerOptions& opt, int* sig
   size_t next = 0, done = 0;
   const size_t total = queue.size();
   const int jobs = std::max(1, opt.jobs);
+  // runs start only while their estimated memory fits beside the running ones' (one always may)
+  const uint64_t mem_budget = mem_available();
+  uint64_t mem_running = 0;
   while ((next < queue.size() || !running.empty())) {
     if (g_stop) break;
     while (running.size() < size_t(jobs) && next < queue.size()) {
+      if (!running.empty() && mem_budget && mem_running + queue[next]->est_memory_bytes > mem_budget) break;
       const Run& r = *queue[next++];
       const std::string dir = run_dir(opt.out, r);
       std::error_code ec;
@@ -288,6 +305,7 @@ bool execute(const std::vector<Run>& runs_in, const RunnerOptions& opt, int* sig
         continue;
       }
       running.push_back(c);
+      mem_running += r.est_memory_bytes;
     }
     bool reaped = false;
     for (size_t i = 0; i < running.size();) {
@@ -309,6 +327,7 @@ bool execute(const std::vector<Run>& runs_in, const RunnerOptions& opt, int* sig
           std::fprintf(stderr, "regress: [%zu/%zu] %-4s %s (%.1f s)%s%s\n", done, total,
                        res["status"].get<std::string>().c_str(), c.run->id.c_str(), el,
                        res.contains("reason") ? ": " : "", res.contains("reason") ? res["reason"].get<std::string>().c_str() : "");
+        mem_running -= std::min(mem_running, c.run->est_memory_bytes);
         running.erase(running.begin() + long(i));
         reaped = true;
         continue;

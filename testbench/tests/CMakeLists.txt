@@ -57,6 +57,9 @@ set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
 
+ppconv_test(ppconv_regress_tests regress 600 test_regress.cpp)
+target_link_libraries(ppconv_regress_tests PRIVATE ppconv_regress)
+
 # ppconv regress (testbench/regress): the project's small co-simulation matrix, in the default suite
 # (its JUnit file is left in build/regress/small/junit.xml); the command's failures, shards and
 # bad input; and the same matrix as a Slurm job array on a cluster the test starts and stops.
