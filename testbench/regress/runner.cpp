@@ -179,8 +179,9 @@ json evaluate(const Run& r, const std::string& dir, int exit_status, int term_si
       } catch (const std::exception& e) {
         t = nullptr;
       }
+      if (t.is_object() && t.contains("rows")) t = t["rows"];  // {table, rows, verdict}, or the rows alone
       if (!t.is_array()) {
-        check("table", false, "the table's JSON (stdout.txt) is not a list");
+        check("table", false, "the table's JSON (stdout.txt) is not a list of rows");
       } else {
         for (const auto& want_e : r.expect.table) {
           bool found = false;
