@@ -75,9 +75,8 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
 }
 
 // render --estimate: the run's cycles, time and memory, before it starts (frontend/estimate.h).
-int cmd_estimate(const std::string& scene_arg, std::string level, const std::vector<std::string>& sets, bool json) {
+int cmd_estimate(const ppconv::Scene& scene, std::string level, bool json) {
   using namespace ppconv;
-  const Scene scene = load_scene(scene_arg, sets);
   if (level.empty()) level = scene.render.level;
   const Prepared p = prepare(scene);
   nlohmann::json j = estimate_run(p, level).to_json();
@@ -257,7 +256,7 @@ int main(int argc, char** argv) {
                                  "the rtl level dumps the whole Verilog core for the whole run (Verilator's SystemC "
                                  "tracer); choose the signals in GTKWave (the .gtkw beside the dump groups them)");
       if (estimate_json && !estimate) throw ppconv::InputError("render", "--json", "belongs to --estimate");
-      if (estimate) return cmd_estimate(scene, level, sets, estimate_json);
+      if (estimate) return cmd_estimate(ppconv::load_scene(scene, sets), level, estimate_json);
       if (!waves.empty()) level = level.empty() ? "cycle" : level;
       return cmd_render(scene, level, out, sets, threads, quiet, copt);
     }
