@@ -76,8 +76,7 @@ M=$tests/kill.toml
 pid=$!
 for _ in $(seq 300); do [ -d "k/runs/fig11a,cycle,size=192" ] && break; sleep 0.1; done
 sleep 0.5
-kill -KILL $pid
-wait $pid 2>/dev/null
+{ kill -KILL $pid; wait $pid; } 2>/dev/null
 "$PPCONV" regress --run-shard 1 --submission 1 --out k >k1.txt 2>&1 && "$PPCONV" regress --run-shard 2 --submission 1 --out k >k2.txt 2>&1 ||
   fail "shards 1 and 2" "$(cat k1.txt k2.txt)"
 "$PPCONV" regress --collect k >kc.txt 2>&1

@@ -156,7 +156,21 @@ void read_expect(const std::string& file, const std::string& field, const toml::
     else if (key == "fault_caught") e.fault_caught = need_bool();
     else if (key == "psnr_min_db") e.psnr_min_db = need_num(0, 400);
     else if (key == "time_limit_s") e.time_limit_s = need_num(0.1, 7 * 24 * 3600);
-    else if (key == "exit_status") e.exit_status = int(need_num(0, 255));
+    else if (key == "exit_status") {
+      // one status or a list of the allowed ones
+      e.exit_status.clear();
+      auto one = [&](const toml::node& n) {
+        const auto i = n.value<int64_t>();
+        if (!n.is_integer() || !i || *i < 0 || *i > 255) throw InputError(file, f, "expects an exit status 0-255 or a list of them" + where(n));
+        e.exit_status.push_back(int(*i));
+      };
+      if (const auto* a = v.as_array()) {
+        for (const auto& el : *a) one(el);
+        if (e.exit_status.empty()) throw InputError(file, f, "expects an exit status 0-255 or a list of them" + where(v));
+      } else {
+        one(v);
+      }
+    }
     else if (key == "cycles") {
       if (const auto* s = v.as_string()) {
         if (s->get() != "estimate") throw InputError(file, f, "expects a cycle count or \"estimate\"" + where(v));
@@ -222,7 +236,7 @@ void merge(Expect& into, const Expect& e) {
   if (e.fault_caught) into.fault_caught = e.fault_caught;
   if (e.psnr_min_db) into.psnr_min_db = e.psnr_min_db;
   if (e.time_limit_s) into.time_limit_s = e.time_limit_s;
-  if (e.exit_status) into.exit_status = e.exit_status;
+  if (!e.exit_status.empty()) into.exit_status = e.exit_status;
   if (e.cycles || e.cycles_estimate) {
     into.cycles = e.cycles;
     into.cycles_estimate = e.cycles_estimate;
@@ -244,10 +258,18 @@ json Expect::to_json() const {
   if (cycles_estimate) j["cycles"] = "estimate";
   if (cycles_equal_level) j["cycles_equal_level"] = *cycles_equal_level;
   if (fault_caught) j["fault_caught"] = *fault_caught;
-  if (exit_status) j["exit_status"] = *exit_status;
+  if (!exit_status.empty()) j["exit_status"] = exit_status;
   if (!table.is_null()) j["table"] = table;
   if (time_limit_s) j["time_limit_s"] = *time_limit_s;
   return j;
+}
+
+std::string Expect::exit_text() const {
+  if (exit_status.empty()) return "0";
+  std::string s;
+  for (size_t i = 0; i < exit_status.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == exit_status.size() ? " or " : ", ") + std::to_string(exit_status[i]);
+  return s;
 }
 
 std::vector<std::string> Run::args() const {
@@ -314,7 +336,7 @@ Run Run::from_json(const json& j) {
   }
   if (e.contains("cycles_equal_level")) r.expect.cycles_equal_level = e["cycles_equal_level"].get<std::string>();
   if (e.contains("fault_caught")) r.expect.fault_caught = e["fault_caught"].get<bool>();
-  if (e.contains("exit_status")) r.expect.exit_status = e["exit_status"].get<int>();
+  if (e.contains("exit_status")) r.expect.exit_status = e["exit_status"].get<std::vector<int>>();
   if (e.contains("table")) r.expect.table = e["table"];
   if (e.contains("time_limit_s")) r.expect.time_limit_s = e["time_limit_s"].get<double>();
   const json& est = j.at("estimate");

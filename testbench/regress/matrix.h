@@ -3,6 +3,7 @@
 // saying what each combination must show. Expanding it gives the runs, each one `ppconv render`
 // (or `ppconv table`) child process, validated and costed before any of them starts.
 #pragma once
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,7 +21,12 @@ struct Expect {
   bool cycles_estimate = false;           // the frame's cycles equal `render --estimate`'s
   std::optional<std::string> cycles_equal_level;  // equal to the run at this level with the same other axes
   std::optional<bool> fault_caught;       // with a fault: the cross-check failed (exit 1)
-  std::optional<int> exit_status;         // the child's exit status (table runs; default 0)
+  std::vector<int> exit_status;           // the child's allowed exit statuses (default: 0)
+  bool exit_ok(int status) const {
+    return exit_status.empty() ? status == 0
+                               : std::find(exit_status.begin(), exit_status.end(), status) != exit_status.end();
+  }
+  std::string exit_text() const;          // "0", "0 or 1"
   nlohmann::json table = nullptr;         // table runs: each object must match an entry of the JSON
   std::optional<double> time_limit_s;     // killed after this long (default: from the estimate)
   nlohmann::json to_json() const;

@@ -168,11 +168,11 @@ json evaluate(const Run& r, const std::string& dir, int exit_status, int term_si
   }
   const bool fault_run = r.kind == "render" && !r.fault.empty() && r.expect.fault_caught.value_or(false);
   if (r.kind == "table") {
-    const int want = r.expect.exit_status.value_or(0);
-    check("exit status", exit_status == want,
-          "exit " + std::to_string(exit_status) + (exit_status == want ? "" : ", expected " + std::to_string(want)) +
-              (exit_status != want && !err_line.empty() ? " (stderr: " + err_line + ")" : ""));
-    if (!r.expect.table.is_null() && exit_status == 0) {
+    const bool exit_ok = r.expect.exit_ok(exit_status);
+    check("exit status", exit_ok,
+          "exit " + std::to_string(exit_status) + (exit_ok ? "" : ", expected " + r.expect.exit_text()) +
+              (!exit_ok && !err_line.empty() ? " (stderr: " + err_line + ")" : ""));
+    if (!r.expect.table.is_null() && exit_ok) {
       json t;
       try {
         t = json::parse(out_text);
@@ -204,11 +204,10 @@ json evaluate(const Run& r, const std::string& dir, int exit_status, int term_si
     if (detail.size() > 300) detail = detail.substr(0, 300) + "...";
     check("fault caught", caught, detail);
   } else {
-    const int want = r.expect.exit_status.value_or(0);
     std::string why = "exit " + std::to_string(exit_status);
     if (exit_status == 1) why += ": " + last_line(out_text);
     else if (exit_status != 0 && !err_line.empty()) why += ": " + err_line;
-    if (exit_status != want) {
+    if (!r.expect.exit_ok(exit_status)) {
       const char* kind = exit_status == 1 ? "check failed" : exit_status == 2 ? "bad input" : exit_status == 3 ? "internal error" : "exit status";
       check(kind, false, why);
     } else {

@@ -138,3 +138,25 @@ TEST(RegressShards, TheLongestFirstOntoTheLeastLoaded) {
 TEST(RegressJunit, EscapesMarkupAndControlCharacters) {
   EXPECT_EQ(xml_escape("a<b & \"c\" 'd'>\n\x01"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;&#10;?");
 }
+
+TEST(RegressMatrix, AnExitStatusOrAListOfThem) {
+  const Matrix m = load_matrix(write_matrix("e.toml", R"(
+[[include]]
+name = "one"
+table = 3
+args = ["--V", "8", "--Np", "2"]
+[[include]]
+name = "either"
+table = 3
+args = ["--V", "8", "--Np", "2", "--fault", "folding+1"]
+expect = { exit_status = [0, 1], table = [{ V = 8, Np = 2, folding_delay = 2 }] }
+)"));
+  const regress::Run& one = find(m, "one");
+  EXPECT_TRUE(one.expect.exit_ok(0));
+  EXPECT_FALSE(one.expect.exit_ok(1));
+  const regress::Run& either = find(m, "either");
+  EXPECT_TRUE(either.expect.exit_ok(0) && either.expect.exit_ok(1));
+  EXPECT_FALSE(either.expect.exit_ok(2));
+  EXPECT_EQ(either.expect.exit_text(), "0 or 1");
+  EXPECT_EQ(either.args(), (std::vector<std::string>{"table", "3", "--json", "--V", "8", "--Np", "2", "--fault", "folding+1"}));
+}
