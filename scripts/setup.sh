@@ -9,7 +9,7 @@ packages=(build-essential cmake pkg-config
   libsystemc-dev verilator gtkwave iverilog yosys
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenexr-dev libpng-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  libvolpack1-dev)
+  libvolpack1-dev gnuplot-nox)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -276,7 +276,7 @@ check "fig11a leaves only the four outputs (no temporaries)" \
 check "final.png is a PNG" test "$(head -c 8 "$F/final.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a"
 check "final.exr is an OpenEXR file" test "$(head -c 4 "$F/final.exr" | od -An -tx1 | tr -d ' \n')" = "762f3101"
 keys=""
-for k in level scene config resources cycles wall_s cycles_per_s samples samples_per_s peak_rss_bytes \
+for k in level scene config resources cycles wall_s wall_cycles_per_s samples samples_per_s peak_rss_bytes \
   error_vs_golden_float; do
   keys+="report.json has $k | '$k' in j"$'\n'
 done
@@ -369,7 +369,7 @@ cycle report: cycles = register writes + voxels/N_p + L | j['cycles'] == j['fram
 cycle report: cross-check bit-exact | j['cross_check']['result'] == 'bit-exact'
 cycle report: resources counted from the elaborated modules | j['resources']['source'] == 'elaborated modules' and j['resources']['multipliers'] == 3 * j['config']['M'] * j['config']['Np']
 cycle report: no SystemC errors or warnings | j['sc_reports'] == {'errors': 0, 'warnings': 0}
-cycle report: cycles_per_s | j['cycles_per_s'] > 0"
+cycle report: wall_cycles_per_s and sim_cycles_per_s | j['wall_cycles_per_s'] > 0 and j['sim_cycles_per_s'] >= j['wall_cycles_per_s']"
 run render base.toml --level cycle --out "$T/o-waves" --waves "$T/o-waves/w.fst" --waves-window 10:40 --waves-scope 'top.core.pipe[1]'
 check "--waves exits 0" test "$rc" -eq 0
 check "--waves writes the dump" test -s "$T/o-waves/w.fst"

@@ -33,12 +33,12 @@ extern const size_t kSceneCount = sizeof(kScenes) / sizeof(kScenes[0]);
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp @ONLY)
 
 add_library(ppconv_frontend STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
-            render.cpp image_io.cpp)
+            render.cpp image_io.cpp bench.cpp)
 target_include_directories(ppconv_frontend PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_frontend PRIVATE ${PPCONV_WARNINGS})
 target_compile_definitions(ppconv_frontend PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ppconv_frontend PUBLIC ppconv_levels ppconv_golden ppconv_support
-                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP CLI11::CLI11)
 
 add_executable(ppconv main.cpp)
 target_compile_options(ppconv PRIVATE ${PPCONV_WARNINGS})

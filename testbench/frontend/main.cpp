@@ -10,6 +10,7 @@
 
 #include "golden/error.h"
 #include "frontend/image_io.h"
+#include "frontend/bench.h"
 #include "frontend/render.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
@@ -53,7 +54,7 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
     std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
                 p.fz.perspective ? "perspective" : "parallel");
     if (r.cycles) {
-      const double rate = r.extra.contains("simulated_cycles_per_s") ? r.extra["simulated_cycles_per_s"].get<double>()
+      const double rate = r.extra.contains("sim_cycles_per_s") ? r.extra["sim_cycles_per_s"].get<double>()
                           : r.wall_s > 0                            ? *r.cycles / r.wall_s
                                                                     : 0.0;
       std::printf("cycles        %ld (%.2f M cycles/s simulated)\n", *r.cycles, rate / 1e6);
@@ -172,6 +173,9 @@ int main(int argc, char** argv) {
   table->add_option("--level", table_level, "Table 1: cycle (the SystemC core) or rtl (the Verilog core's registers)")
       ->capture_default_str();
 
+  ppconv::BenchArgs bench_args;
+  auto* bench = ppconv::add_bench_subcommand(app, bench_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -251,6 +255,11 @@ int main(int argc, char** argv) {
       std::printf("%s: %s, %s cycles, configuration %s\n", vout.c_str(), vscene.c_str(),
                   j["cycles"].dump().c_str(), j["configuration"].get<std::string>().c_str());
       return 0;
+    }
+    if (*bench) {
+      std::string cmdline;
+      for (int i = 0; i < argc; ++i) cmdline += (i ? " " : "") + std::string(argv[i]);
+      return ppconv::cmd_bench(bench_args, cmdline);
     }
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());

@@ -92,7 +92,7 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
   j["frame_cycles_budget"] = c.frame_reads(p.fz);
   j["frame_voxels"] = c.frame_voxels(p.fz);
   j["wall_s"] = r.wall_s;
-  j["cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
+  j["wall_cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
   j["samples"] = r.samples;
   j["samples_per_s"] = r.wall_s > 0 ? double(r.samples) / r.wall_s : 0.0;
   j["peak_rss_bytes"] = peak_rss_bytes();

@@ -359,7 +359,7 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
                             {"first_mismatch", c.first_mismatch}};
   r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
   r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
-  r.extra["simulated_cycles_per_s"] = c.sim_s > 0 ? double(f.cycles) / c.sim_s : 0.0;
+  r.extra["sim_cycles_per_s"] = c.sim_s > 0 ? double(f.cycles) / c.sim_s : 0.0;
   r.extra["resources"] = c.resources;
   if (!c.rtl_config.empty()) {
     r.extra["rtl"] = {{"configuration", c.rtl_config},

@@ -202,7 +202,7 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
                             {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   r.extra["sc_reports"] = {{"errors", t.sc_errors}, {"warnings", t.sc_warnings}};
   r.extra["simulation_s"] = t.simulate_s;  // sc_start alone, as the cycle level reports it
-  r.extra["simulated_cycles_per_s"] = t.simulate_s > 0 ? double(t.cycles_estimate) / t.simulate_s : 0.0;
+  r.extra["sim_cycles_per_s"] = t.simulate_s > 0 ? double(t.cycles_estimate) / t.simulate_s : 0.0;
   if (opt.fault != FAULT_NONE) r.extra["fault"] = fault_name(opt.fault);
   if (!t.failure.empty())
     r.failure = "tlm: " + t.failure;

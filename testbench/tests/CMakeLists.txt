@@ -53,3 +53,7 @@ set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
+
+# ppconv bench (the speed-for-accuracy trade): its rows' columns and deterministic values, its bad input.
+add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
