@@ -62,7 +62,9 @@ if [ "$rc" -eq 0 ] && [ "$(grep -c ' quick ' "$T/out.txt")" -ge 4 ] && grep -q '
 # sphere64 (lagrange2: M = 2): no configuration of the Verilog core serves it
 run bench --scene sphere64-par-lagrange2-np4 --json b.json --markdown b.md --plot b.png
 if [ "$rc" -eq 0 ]; then ok "a one-scene bench exits 0"; else fail "a one-scene bench exits 0" "rc $rc: $(tail -3 "$T/err.txt")"; fi
-py "one row per level, no rtl row" "sorted(rows) == ['cycle', 'golden-fixed', 'golden-float', 'tlm'] and len(j['rows']) == 4"
+py "one row per level, no rtl row" "sorted(rows) == ['cycle', 'golden-fixed', 'golden-float', 'golden-float-et95', 'golden-float-noskip', 'tlm'] and len(j['rows']) == 6"
+py "golden-float without empty-space skipping: the same image (exact)" "rows['golden-float-noskip']['rmse'] == 0 and rows['golden-float-noskip']['psnr_db'] is None"
+py "golden-float with early termination at 0.95: error against the exact image at most 0.05 (0 here: no ray reaches 0.95)" "0 <= rows['golden-float-et95']['max_abs'] <= 0.05 + 1e-6"
 py "every row has exactly the issue's columns (and gives_up)" "all(set(['scene','level','wall_s','simulation_s','cycles','sim_cycles_per_s','wall_cycles_per_s','samples_per_s','peak_rss_bytes','max_abs','rmse','psnr_db','cycle_error','gives_up']) <= set(r) for r in j['rows'])"
 py "golden-float is exact against itself (rmse 0, psnr null)" "rows['golden-float']['rmse'] == 0 and rows['golden-float']['psnr_db'] is None and rows['golden-float']['cycles'] is None"
 py "golden-fixed, tlm and cycle have the same error (bit-exact), above 0" "rows['golden-fixed']['rmse'] > 0 and rows['golden-fixed']['rmse'] == rows['tlm']['rmse'] == rows['cycle']['rmse'] and rows['golden-fixed']['max_abs'] == rows['cycle']['max_abs']"

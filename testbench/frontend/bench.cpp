@@ -44,6 +44,11 @@ const std::vector<BenchScene>& bench_scenes() {
       {"sphere128-par-lagrange3-np8", "builtin:sphere256", {"volume.size=128", "kernel.name=lagrange3", "hardware.pipelines=8"},
        true},
       {"sphere256-par-lagrange2-np8", "builtin:sphere256", {"hardware.pipelines=8"}, true},
+      // the benchmark: the sphere with a linear 0-to-1 opacity ramp (rays become opaque)
+      {"ramp128-par-lagrange2-np4", "builtin:sphere256",
+       {"volume.size=128", "transfer.opacity=[[0, 0.0], [255, 1.0]]", "hardware.pipelines=4"}, true},
+      {"ramp256-par-lagrange2-np4", "builtin:sphere256", {"transfer.opacity=[[0, 0.0], [255, 1.0]]", "hardware.pipelines=4"},
+       false},
       {"engine256-persp-lagrange3-np4", "builtin:demo", {"volume.size=256"}, false},
       {"engine256-persp-aatent-np4", "builtin:demo", {"volume.size=256", "kernel.name=aa-tent"}, false},
   };
@@ -53,7 +58,11 @@ const std::vector<BenchScene>& bench_scenes() {
 const std::vector<BenchLevel>& bench_levels() {
   static const std::vector<BenchLevel> l = {
       {"golden-float", "golden-float", {},
-       "timing and the hardware's arithmetic: float samples, no cycles (the exact reference)"},
+       "timing and the hardware's arithmetic: float samples, no cycles (the exact reference, with empty-space skipping)"},
+      {"golden-float-noskip", "golden-float", {"render.empty_space_skipping=false"},
+       "the empty-space skipping (exact either way: the same bits; this row shows what the skipping gains)"},
+      {"golden-float-et95", "golden-float", {"render.early_termination=0.95"},
+       "exactness: each ray stops once its opacity reaches 0.95 (error against the exact image at most 0.05)"},
       {"golden-fixed", "golden-fixed", {}, "timing: the hardware's values bit for bit, no cycles"},
       {"tlm", "tlm", {}, "cycle-exact timing and signals: each row's words in one burst, cycles annotated (an estimate), no waves"},
       {"cycle", "cycle", {}, "the Verilog: SystemC blocks and signals, cycle-exact, cross-checked against golden-fixed"},

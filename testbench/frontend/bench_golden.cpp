@@ -1,6 +1,6 @@
 // ppconv_bench — speed of the golden model against VolPack, and a VolPack image comparison.
 //
-//   ppconv_bench [golden] [--repeats N] [--sizes 128,256] [--json FILE]
+//   ppconv_bench [golden] [--repeats N] [--sizes 128,256] [--json FILE] [--opacity-max A] [--termination T]
 //     Frame times of golden-float (all cores and 1 thread), golden-fixed and VolPack (raw path
 //     vpRenderRawVolume, classified path vpRenderClassifiedVolume plus its one-off
 //     vpClassifyVolume) on the sphere with a radial ramp of builtin:sphere256 at 128^3 and 256^3,
@@ -35,6 +35,7 @@
 #include "frontend/image_io.h"
 #include "frontend/render.h"
 #include "golden/shearwarp.h"
+#include "golden/skip.h"
 #include "volpack/volpack_ref.h"
 
 namespace {
@@ -93,11 +94,21 @@ struct SizeResult {
   std::array<int, 2> base{0, 0};
   std::vector<Row> rows;
   double psnr_post_vs_volpack = 0;
+  double skip_build_s = kInf;        // the empty-space map (min-max bricks + map), best repeat, once per volume and TF
+  uint64_t transparent_bricks = 0, bricks = 0;
+  ImageError et_vs_exact{}, volpack_et_vs_exact{};  // early termination against the exact image
+  const Row& row(const std::string& name, int threads = 0) const {
+    for (const Row& r : rows)
+      if (r.renderer == name && (threads == 0 || r.threads == threads)) return r;
+    throw std::runtime_error("no row " + name);
+  }
 };
 
-SizeResult bench_size(int size, int repeats) {
-  const Scene scene = load_scene("builtin:sphere256", {"volume.size=[" + std::to_string(size) + ", " +
-                                                           std::to_string(size) + ", " + std::to_string(size) + "]"});
+SizeResult bench_size(int size, int repeats, double opacity_max, double term) {
+  std::vector<std::string> sets = {"volume.size=[" + std::to_string(size) + ", " + std::to_string(size) + ", " +
+                                   std::to_string(size) + "]"};
+  if (opacity_max >= 0) sets.push_back("transfer.opacity=[[0, 0.0], [255, " + std::to_string(opacity_max) + "]]");
+  const Scene scene = load_scene("builtin:sphere256", sets);
   const Prepared p = prepare(scene);  // volume generation: not timed
   const auto& s = p;
   const int all = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -107,12 +118,31 @@ SizeResult bench_size(int size, int repeats) {
   SizeResult res;
   res.size = size;
   res.base = {p.fz.base_w, p.fz.base_h};
-  res.rows.push_back(time_golden("golden-float", all_used, p, repeats, [&] {
-    return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render, all);
+  // the empty-space map, built once per volume and transfer function (as VolPack classifies once)
+  SkipMap map;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    map = SkipMap::build(MinMaxBricks::build(p.volume), p.volume, p.transfer, p.cfg.kernel, p.render);
+    res.skip_build_s = std::min(res.skip_build_s, seconds_between(t0, Clock::now()));
+  }
+  res.transparent_bricks = map.transparent_bricks;
+  res.bricks = map.transparent.size();
+  RenderOptions before = s.render, exact = s.render, et = s.render;
+  before.empty_space_skipping = false;  // every sum formed, as golden-float did before the skipping
+  before.skip_stopped_rays = false;
+  exact.early_termination = 1.0;
+  et.early_termination = term;
+  res.rows.push_back(time_golden("golden-float-before", all_used, p, repeats, [&] {
+    return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, before, all);
   }));
-  res.rows.push_back(time_golden("golden-float", 1, p, repeats, [&] {
-    return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render, 1);
-  }));
+  for (int th : {all, 1})
+    res.rows.push_back(time_golden("golden-float", th == all ? all_used : 1, p, repeats, [&] {
+      return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, exact, th, &map);
+    }));
+  for (int th : {all, 1})
+    res.rows.push_back(time_golden("golden-float-et", th == all ? all_used : 1, p, repeats, [&] {
+      return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, et, th, &map);
+    }));
   res.rows.push_back(
       time_golden("golden-fixed", 1, p, repeats, [&] { return shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer); }));
 
@@ -127,10 +157,22 @@ SizeResult bench_size(int size, int repeats) {
   vc.frame_s = cls.render_s;
   vc.classify_s = cls.classify_s;
   res.rows.push_back(vc);
+  const VolpackResult cls_et = volpack_render(p.volume, s.transfer, s.view, VolpackPath::classified, repeats, term);
+  Row ve;
+  ve.renderer = "volpack-classified-et";
+  ve.frame_s = cls_et.render_s;
+  ve.classify_s = cls_et.classify_s;
+  res.rows.push_back(ve);
 
   // Sanity: both render the same picture (post-classification vs VolPack: a few tens of dB).
   const Image gf = render_level(p, "golden-float", false).final_image;
   res.psnr_post_vs_volpack = compare_images(gf, raw.image).psnr_db;
+  const auto fin = [&](const RenderOptions& o) {
+    return warp_to_final(shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, o, all, &map).baseplane, p.fz,
+                         p.view.image_w, p.view.image_h);
+  };
+  res.et_vs_exact = compare_images(fin(et), fin(exact));
+  res.volpack_et_vs_exact = compare_images(cls_et.image, cls.image);
   return res;
 }
 
@@ -154,15 +196,24 @@ void write_json_file(const std::string& path, const json& j) {
   std::filesystem::rename(tmp, path);
 }
 
-int cmd_golden(int repeats, const std::vector<int>& sizes, const std::string& json_path, const std::string& cmdline) {
+int cmd_golden(int repeats, const std::vector<int>& sizes, const std::string& json_path, const std::string& cmdline,
+               double opacity_max, double term) {
   if (repeats < 1) throw InputError("--repeats", "repeats", "must be at least 1");
+  if (opacity_max != -1 && !(opacity_max >= 0 && opacity_max <= 1))
+    throw InputError("--opacity-max", "--opacity-max", "must be an opacity in [0, 1]");
+  if (!(term > 0 && term <= 1)) throw InputError("--termination", "--termination", "must be an opacity in (0, 1]");
   for (int sz : sizes)
     if (sz < 8 || sz > 1024) throw InputError("--sizes", "size", "must be in 8..1024");
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   std::printf("ppconv_bench golden: %s\n", cmdline.c_str());
   std::printf("machine: %u hardware threads, %s\n", cores, cpu_model().c_str());
   std::printf("scene: builtin:sphere256 (sphere, radial ramp) at size^3, yaw 30, pitch 0, 256x256, lagrange2, "
-              "parallel\n");
+              "parallel; opacity ramp 0 to %s\n",
+              opacity_max >= 0 ? std::to_string(opacity_max).c_str() : "0.08 (the scene's)");
+  std::printf("rows: golden-float-before forms every sum (no empty-space skipping, stopped rays too: the code before\n"
+              "      the skipping); golden-float is exact (empty-space map built once, timed apart); golden-float-et and\n"
+              "      volpack-classified-et stop rays at opacity %g; volpack-classified stops them at 1 (exact)\n",
+              term);
   std::printf("timing: best of %d repeats of the render calls only (no volume generation or set-up);\n"
               "        golden frame = shear-warp composite + 2D warp; VolPack frame = its render call (warp "
               "included);\n"
@@ -178,14 +229,21 @@ int cmd_golden(int repeats, const std::vector<int>& sizes, const std::string& js
   jr["view"] = {{"yaw", 30}, {"pitch", 0}, {"image", {256, 256}}, {"kernel", "lagrange2"}, {"projection", "parallel"}};
   jr["timing"] = "best of repeats, render calls only; golden frame_s = composite_s + warp_s of the best repeat; "
                  "VolPack frame_s = vpRender*Volume (includes its warp); classify_s = vpClassifyVolume, once";
+  jr["opacity_max"] = opacity_max >= 0 ? json(opacity_max) : json(0.08);
+  jr["termination"] = term;
   jr["sizes"] = json::array();
 
   for (int sz : sizes) {
-    const SizeResult r = bench_size(sz, repeats);
+    const SizeResult r = bench_size(sz, repeats, opacity_max, term);
     const double voxels = double(sz) * sz * sz;
     std::printf("\n%d^3 (base plane %dx%d; golden-float vs VolPack image: PSNR %.1f dB, post-classification)\n", sz,
                 r.base[0], r.base[1], r.psnr_post_vs_volpack);
-    std::printf("  %-20s %7s %12s %9s %10s %12s %12s %12s\n", "renderer", "threads", "composite ms", "warp ms",
+    std::printf("  empty-space map: %.2f ms (best of %d), %llu of %llu bricks transparent\n", r.skip_build_s * 1e3, repeats,
+                (unsigned long long)r.transparent_bricks, (unsigned long long)r.bricks);
+    std::printf("  early termination at %g against the exact image: golden-float max_abs %.3g rmse %.3g; VolPack max_abs "
+                "%.3g rmse %.3g\n",
+                term, r.et_vs_exact.max_abs, r.et_vs_exact.rmse, r.volpack_et_vs_exact.max_abs, r.volpack_et_vs_exact.rmse);
+    std::printf("  %-22s %7s %12s %9s %10s %12s %12s %12s\n", "renderer", "threads", "composite ms", "warp ms",
                 "frame ms", "classify ms", "Msamples/s", "Mvoxels/s");
     json js;
     js["size"] = sz;
@@ -196,7 +254,7 @@ int cmd_golden(int repeats, const std::vector<int>& sizes, const std::string& js
       const bool golden = row.renderer.rfind("golden", 0) == 0;
       char sps[32] = "-";
       if (golden && row.frame_s > 0) std::snprintf(sps, sizeof sps, "%.1f", row.samples / row.frame_s / 1e6);
-      std::printf("  %-20s %7d %12s %9s %10s %12s %12s %12.1f\n", row.renderer.c_str(), row.threads,
+      std::printf("  %-22s %7d %12s %9s %10s %12s %12s %12.1f\n", row.renderer.c_str(), row.threads,
                   golden ? fmt_ms(row.composite_s).c_str() : "-", golden ? fmt_ms(row.warp_s).c_str() : "-",
                   fmt_ms(row.frame_s).c_str(), row.classify_s >= 0 ? fmt_ms(row.classify_s).c_str() : "-", sps,
                   voxels / row.frame_s / 1e6);
@@ -212,16 +270,30 @@ int cmd_golden(int repeats, const std::vector<int>& sizes, const std::string& js
       js["rows"].push_back(jrow);
     }
     // Time ratios: > 1 means golden-float is slower than VolPack.
-    const double gf_all = r.rows[0].frame_s, gf_one = r.rows[1].frame_s, vraw = r.rows[3].frame_s,
-                 vcls = r.rows[4].frame_s;
-    std::printf("  time ratio golden-float / VolPack raw:        %.2f (%d threads)  %.2f (1 thread)\n", gf_all / vraw,
-                r.rows[0].threads, gf_one / vraw);
-    std::printf("  time ratio golden-float / VolPack classified: %.2f (%d threads)  %.2f (1 thread)\n", gf_all / vcls,
-                r.rows[0].threads, gf_one / vcls);
-    js["ratios"] = {{"golden_float_all_over_volpack_raw", gf_all / vraw},
+    const int T = r.row("golden-float").threads;
+    const double gf_all = r.row("golden-float", T).frame_s, gf_one = r.row("golden-float", 1).frame_s,
+                 et_all = r.row("golden-float-et", T).frame_s, et_one = r.row("golden-float-et", 1).frame_s,
+                 before = r.row("golden-float-before").frame_s, vraw = r.row("volpack-raw").frame_s,
+                 vcls = r.row("volpack-classified").frame_s, vet = r.row("volpack-classified-et").frame_s;
+    std::printf("  time ratio golden-float / golden-float-before:               %.2f (%d threads)\n", gf_all / before, T);
+    std::printf("  time ratio golden-float / VolPack raw:                       %.2f (%d threads)  %.2f (1 thread)\n",
+                gf_all / vraw, T, gf_one / vraw);
+    std::printf("  time ratio golden-float / VolPack classified (exact):        %.2f (%d threads)  %.2f (1 thread)\n",
+                gf_all / vcls, T, gf_one / vcls);
+    std::printf("  time ratio golden-float-et / VolPack classified-et (%.2f):   %.2f (%d threads)  %.2f (1 thread)\n", term,
+                et_all / vet, T, et_one / vet);
+    js["skip_build_s"] = r.skip_build_s;
+    js["transparent_bricks"] = r.transparent_bricks;
+    js["bricks"] = r.bricks;
+    js["early_termination_vs_exact"] = {{"golden_float", {{"max_abs", r.et_vs_exact.max_abs}, {"rmse", r.et_vs_exact.rmse}}},
+                                        {"volpack", {{"max_abs", r.volpack_et_vs_exact.max_abs}, {"rmse", r.volpack_et_vs_exact.rmse}}}};
+    js["ratios"] = {{"golden_float_all_over_before", gf_all / before},
+                    {"golden_float_all_over_volpack_raw", gf_all / vraw},
                     {"golden_float_1thread_over_volpack_raw", gf_one / vraw},
                     {"golden_float_all_over_volpack_classified", gf_all / vcls},
-                    {"golden_float_1thread_over_volpack_classified", gf_one / vcls}};
+                    {"golden_float_1thread_over_volpack_classified", gf_one / vcls},
+                    {"golden_float_et_all_over_volpack_classified_et", et_all / vet},
+                    {"golden_float_et_1thread_over_volpack_classified_et", et_one / vet}};
     jr["sizes"].push_back(js);
   }
   std::printf("\nVolPack is single-threaded; golden-fixed runs on 1 thread.\n");
@@ -301,6 +373,10 @@ int main(int argc, char** argv) {
   golden->add_option("--repeats", repeats, "best of N repeats")->capture_default_str();
   golden->add_option("--sizes", sizes, "cube sides of the sphere volume")->delimiter(',')->capture_default_str();
   golden->add_option("--json", json_path, "also write a JSON report to FILE");
+  double opacity_max = -1, term = 0.95;
+  golden->add_option("--opacity-max", opacity_max, "the opacity ramp's top, 0 at 0 to this at 255 (default: the scene's, 0.08)");
+  golden->add_option("--termination", term, "the early ray termination's opacity, golden-float's and VolPack's")
+      ->capture_default_str();
 
   auto* cmp = app.add_subcommand("volpack-compare", "render a scene with VolPack and golden-float; write EXRs, "
                                                     "print PSNRs");
@@ -317,7 +393,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*golden) return cmd_golden(repeats, sizes, json_path, cmdline);
+    if (*golden) return cmd_golden(repeats, sizes, json_path, cmdline, opacity_max, term);
     if (*cmp) return cmd_volpack_compare(out, scene, sets);
   } catch (const InputError& e) {
     std::fprintf(stderr, "ppconv_bench: error: %s\n", e.what());

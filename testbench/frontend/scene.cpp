@@ -28,7 +28,8 @@ const std::map<std::string, std::set<std::string>>& known_keys() {
       {"format",
        {"weight_frac_bits", "phase_bits", "guard_bits", "dda_frac_bits", "lut_bits", "lut_index_bits", "color_bits",
         "alpha_bits", "rounding", "saturation", "stage_bits"}},
-      {"render", {"level", "classification", "opacity_correction", "opacity_bits", "raycast_mipmap", "raycast_supersample"}},
+      {"render", {"level", "classification", "opacity_correction", "opacity_bits", "raycast_mipmap", "raycast_supersample",
+                  "early_termination", "empty_space_skipping"}},
   };
   return k;
 }
@@ -256,6 +257,10 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   s.render.opacity_correction = r.boolean("render", "opacity_correction", false);
   s.render.opacity_bits = r.integer("render", "opacity_bits", 0);
   if (s.render.opacity_bits < 0 || s.render.opacity_bits > 16) r.fail("render.opacity_bits", "must be in 0..16");
+  s.render.early_termination = r.number("render", "early_termination", 1.0);
+  if (!(s.render.early_termination > 0 && s.render.early_termination <= 1))
+    r.fail("render.early_termination", "must be an opacity in (0, 1] (1: off)");
+  s.render.empty_space_skipping = r.boolean("render", "empty_space_skipping", true);
   s.render.raycast_mipmap = r.boolean("render", "raycast_mipmap", false);
   s.render.raycast_supersample = r.integer("render", "raycast_supersample", 1);
   if (s.render.raycast_supersample < 1 || s.render.raycast_supersample > 16)

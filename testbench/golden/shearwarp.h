@@ -21,11 +21,17 @@ namespace ppconv {
 struct ShearWarpResult {
   Image baseplane;       // base_w x base_h, premultiplied RGBA
   uint64_t samples = 0;  // enabled samples composited
+  uint64_t sums = 0;     // golden-float: the i-pass sums it formed (what the skipping saves)
 };
 
-// threads = 0: all hardware threads.
+struct SkipMap;
+
+// threads = 0: all hardware threads. opts.empty_space_skipping uses `skip` (SkipMap::build of this
+// volume, transfer function, kernel and options: golden/skip.h), or builds it when null.
+// opts.early_termination < 1 stops each ray once its opacity reaches it (not exact).
 ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, const Kernel& kernel,
-                                const TransferFunction& tf, const RenderOptions& opts, int threads = 0);
+                                const TransferFunction& tf, const RenderOptions& opts, int threads = 0,
+                                const SkipMap* skip = nullptr);
 
 // Observer of golden-fixed's enabled samples in slot order (used by cross-checks of later
 // levels): sheared slot (i, j, k), base-plane ray (u, w), sample scalar s.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "golden/shearwarp.h"
+#include "golden/skip.h"
 
 namespace ppconv {
 namespace {
@@ -39,6 +40,39 @@ struct AxisTaps {
   }
 };
 
+// Runs of rays [lo, hi) along a base-plane row, ascending and disjoint.
+using Runs = std::vector<std::pair<int, int>>;
+
+// out = the union of the runs of `lists`, clipped to [lo, hi).
+void union_clipped(const std::vector<const Runs*>& lists, int lo, int hi, Runs& out) {
+  out.clear();
+  for (const Runs* l : lists)
+    for (const auto& [a, b] : *l) {
+      const int s = std::max(a, lo), e = std::min(b, hi);
+      if (s < e) out.emplace_back(s, e);
+    }
+  if (out.size() <= 1) return;
+  std::sort(out.begin(), out.end());
+  size_t n = 0;
+  for (size_t i = 1; i < out.size(); ++i) {
+    if (out[i].first <= out[n].second) out[n].second = std::max(out[n].second, out[i].second);
+    else out[++n] = out[i];
+  }
+  out.resize(n + 1);
+}
+
+// out = a ∩ b.
+void intersect(const Runs& a, const Runs& b, Runs& out) {
+  out.clear();
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const int s = std::max(a[i].first, b[j].first), e = std::min(a[i].second, b[j].second);
+    if (s < e) out.emplace_back(s, e);
+    if (a[i].second < b[j].second) ++i;
+    else ++j;
+  }
+}
+
 template <int NC>
 struct Band {
   const Volume& vol;
@@ -50,9 +84,18 @@ struct Band {
   Image& base;
   int w0, w1;
   uint64_t samples = 0;
+  uint64_t sums = 0;
 
   bool zero_is_empty = true;  // a sample of value 0 adds nothing: skip where all taps are 0
+  const SkipMap* skip = nullptr;  // empty-space skipping: bricks around which every sample is transparent
+  float term = 1.0f;              // a ray stops at this opacity (1: once saturated, when it adds nothing)
+  bool skip_stopped = true;       // nothing is formed for rays that stopped
 
+  // Which rays each sum is formed for. A ray that reached `term` takes no further samples, so
+  // nothing is computed for it (live). Sums that only samples near a transparent brick need are
+  // not formed either: need[slot][r] holds the rays of row r whose b value of that slice is
+  // known (formed, or 0 because no tap touches a non-zero voxel); a sample is composited only
+  // when every b value it combines is known, and one that is not is transparent (SkipMap).
   void run() {
     const int M = kr.M, off = kr.first_tap_offset();
     const int BW = fz.base_w, BH = w1 - w0;
@@ -65,6 +108,7 @@ struct Band {
     const long st_k = fz.mirror_k ? -stride[fz.axis_k] : stride[fz.axis_k];
     const long k_origin = fz.mirror_k ? long(fz.Nk - 1) * stride[fz.axis_k] : 0;
     using Px = std::array<float, NC>;
+    constexpr int BB = MinMaxBricks::B;
 
     std::vector<AxisTaps> cols(ring_n), rows(ring_n);
     std::vector<std::vector<Px>> ring(ring_n, std::vector<Px>(size_t(BW) * BH));
@@ -74,6 +118,18 @@ struct Band {
     std::vector<Px> a;
     std::vector<Px> acc_row(BW);
     std::vector<int> ncols(ring_n, 0);
+    std::vector<Runs> live(size_t(BH), Runs{{0, BW}});
+    std::vector<std::vector<Runs>> need(ring_n, std::vector<Runs>(size_t(BH)));
+    std::vector<std::vector<int>> users;  // per a row j: the b rows that read it
+    struct Seg {
+      int u0, u1;
+      long brick;
+    };
+    std::vector<Seg> segs;
+    std::vector<Runs> known;
+    std::vector<uint8_t> known_done;
+    std::vector<const Runs*> lists;
+    Runs runs, act, tmp;
 
     for (int kp = 0; kp < fz.Nk + ahead; ++kp) {
       if (kp < fz.Nk) {  // 2D resampling of slice kp for every ray of the band
@@ -90,6 +146,51 @@ struct Band {
         int cu0 = 0, cu1 = BW;
         while (cu0 < BW && !cneed[cu0]) ++cu0;
         while (cu1 > cu0 && !cneed[cu1 - 1]) --cu1;
+        // the rays whose b value of this slice is to be known
+        auto& nd = need[slot];
+        if (skip && cu0 < cu1) {
+          const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
+          const long kb = long(kobj / BB) * skip->stride[fz.axis_k];
+          // the rays of [cu0, cu1) by the brick their first tap is in (first[] ascends)
+          segs.clear();
+          for (int u = cu0; u < cu1; ++u) {
+            const long bi = long(std::clamp(ct.first[u], 0, fz.Ni - 1) / BB) * skip->stride[fz.axis_i];
+            if (segs.empty() || segs.back().brick != bi) segs.push_back({u, u + 1, bi});
+            else segs.back().u1 = u + 1;
+          }
+          const uint8_t* T = skip->transparent.data();
+          // per brick row (its j brick): the rays whose b value is known (no transparent brick)
+          const int nbj = (fz.Nj + BB - 1) / BB;
+          known.resize(size_t(nbj));
+          known_done.assign(size_t(nbj), 0);
+          for (int r = 0; r < BH; ++r) {
+            Runs& n = nd[r];
+            if (!rneed[r]) {
+              n = live[r];
+              continue;
+            }
+            const int bj = std::clamp(rt.first[r], 0, fz.Nj - 1) / BB;
+            Runs& kn = known[size_t(bj)];
+            if (!known_done[size_t(bj)]) {
+              known_done[size_t(bj)] = 1;
+              kn.clear();
+              const long rb = kb + long(bj) * skip->stride[fz.axis_j];
+              int open = 0;  // [0, cu0): no tap touches the volume, b = 0
+              for (const Seg& sg : segs)
+                if (T[rb + sg.brick]) {
+                  if (open >= 0 && open < sg.u0) kn.emplace_back(open, sg.u0);
+                  open = -1;
+                } else if (open < 0) {
+                  open = sg.u0;
+                }
+              if (open < 0) open = cu1;
+              kn.emplace_back(open, BW);
+            }
+            intersect(live[r], kn, n);
+          }
+        } else {
+          for (int r = 0; r < BH; ++r) nd[r] = live[r];
+        }
         int jlo = fz.Nj, jhi = -1;
         for (int r = 0; r < BH; ++r)
           if (rneed[r]) {
@@ -99,7 +200,15 @@ struct Band {
         auto& br = brange[slot];
         std::fill(br.begin(), br.end(), std::pair<int, int>{0, 0});
         if (jhi < jlo || cu0 >= cu1) continue;
-        // i-pass: a[j][u], only where a tap of the ray may be non-zero
+        users.resize(size_t(jhi - jlo + 1));
+        for (auto& us : users) us.clear();
+        for (int r = 0; r < BH; ++r)
+          if (rneed[r])
+            for (int m = 0; m < M; ++m) {
+              const int j = rt.first[r] + m;
+              if (j >= jlo && j <= jhi) users[size_t(j - jlo)].push_back(r);
+            }
+        // i-pass: a[j][u], only where a tap of the ray may be non-zero and a b row needs it
         a.resize(size_t(jhi - jlo + 1) * BW);
         arange.assign(size_t(jhi - jlo + 1), {0, 0});
         const long kbase = k_origin + long(kp) * st_k;
@@ -116,17 +225,23 @@ struct Band {
           const int u0 = int(std::lower_bound(ct.first.begin() + cu0, ct.first.begin() + cu1, i0 - M + 1) - ct.first.begin());
           const int u1 = int(std::upper_bound(ct.first.begin() + u0, ct.first.begin() + cu1, i1) - ct.first.begin());
           arange[j - jlo] = {u0, u1};
+          lists.clear();
+          for (int r : users[size_t(j - jlo)]) lists.push_back(&nd[r]);
+          union_clipped(lists, u0, u1, runs);
           Px* arow = &a[size_t(j - jlo) * BW];
-          for (int u = u0; u < u1; ++u) {
-            Px sum{};
-            const int c0 = ct.first[u];
-            const float* wu = &ct.w[size_t(u) * M];
-            const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
-            for (int l = l0; l < l1; ++l) {
-              const auto& v = vtab[row[long(c0 + l) * st_i]];
-              for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
+          for (const auto& [s, e] : runs) {
+            sums += uint64_t(e - s);
+            for (int u = s; u < e; ++u) {
+              Px sum{};
+              const int c0 = ct.first[u];
+              const float* wu = &ct.w[size_t(u) * M];
+              const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
+              for (int l = l0; l < l1; ++l) {
+                const auto& v = vtab[row[long(c0 + l) * st_i]];
+                for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
+              }
+              arow[u] = sum;
             }
-            arow[u] = sum;
           }
         }
         // j-pass: b[w][u]
@@ -144,15 +259,19 @@ struct Band {
           br[r] = {lo, hi};
           const float* wr = &rt.w[size_t(r) * M];
           Px* brow = &b[size_t(r) * BW];
-          std::fill(brow + lo, brow + hi, Px{});
-          for (int m = 0; m < M; ++m) {
-            const int j = rt.first[r] + m;
-            if (j < jlo || j > jhi || wr[m] == 0.f) continue;
-            const auto [alo, ahi] = arange[j - jlo];
-            const Px* arow = &a[size_t(j - jlo) * BW];
-            const float wm = wr[m];
-            for (int u = alo; u < ahi; ++u)
-              for (int c = 0; c < NC; ++c) brow[u][c] += wm * arow[u][c];
+          for (const auto& [s0, e0] : nd[r]) {
+            const int s = std::max(s0, lo), e = std::min(e0, hi);
+            if (s >= e) continue;
+            std::fill(brow + s, brow + e, Px{});
+            for (int m = 0; m < M; ++m) {
+              const int j = rt.first[r] + m;
+              if (j < jlo || j > jhi || wr[m] == 0.f) continue;
+              const auto [alo, ahi] = arange[j - jlo];
+              const Px* arow = &a[size_t(j - jlo) * BW];
+              const float wm = wr[m];
+              for (int u = std::max(s, alo); u < std::min(e, ahi); ++u)
+                for (int c = 0; c < NC; ++c) brow[u][c] += wm * arow[u][c];
+            }
           }
         }
       }
@@ -171,48 +290,74 @@ struct Band {
         if (one_hot) {
           val = &ring[0][size_t(r) * BW];
           std::tie(lo, hi) = brange[0][r];
+          act = need[0][r];
         } else {
           lo = BW, hi = 0;
+          bool first = true;
           for (int n = 0; n < M; ++n) {
             const int kk = k + off + n;
             if (kk < 0 || kk >= fz.Nk || wk[n] == 0) continue;
             const auto [blo, bhi] = brange[kk % M][r];
             if (blo < bhi) lo = std::min(lo, blo), hi = std::max(hi, bhi);
+            // the rays whose every b value is known
+            if (first) act = need[kk % M][r], first = false;
+            else intersect(act, need[kk % M][r], tmp), std::swap(act, tmp);
           }
           if (lo >= hi) continue;
-          std::fill(acc_row.begin() + lo, acc_row.begin() + hi, Px{});
+          for (const auto& [s0, e0] : act) {
+            const int s = std::max(s0, lo), e = std::min(e0, hi);
+            if (s < e) std::fill(acc_row.begin() + s, acc_row.begin() + e, Px{});
+          }
           for (int n = 0; n < M; ++n) {
             const int kk = k + off + n;
             if (kk < 0 || kk >= fz.Nk || wk[n] == 0) continue;
             const auto [blo, bhi] = brange[kk % M][r];
             const Px* brow = &ring[kk % M][size_t(r) * BW];
             const float wn = static_cast<float>(wk[n]);
-            for (int u = blo; u < bhi; ++u)
-              for (int c = 0; c < NC; ++c) acc_row[u][c] += wn * brow[u][c];
+            for (const auto& [s0, e0] : act)
+              for (int u = std::max(s0, blo); u < std::min(e0, bhi); ++u)
+                for (int c = 0; c < NC; ++c) acc_row[u][c] += wn * brow[u][c];
           }
           val = acc_row.data();
         }
         if (!zero_is_empty) lo = 0, hi = BW;  // (then every a and b row is full)
         auto* out = &base.px[size_t(w0 + r) * BW];
-        for (int u = lo; u < hi; ++u) {
-          if (!ct.exists[u]) continue;
-          auto& o = out[u];
-          if (o[3] >= 1.0f) continue;  // saturated: further samples add exactly nothing
-          float ca[3], al;
-          if constexpr (NC == 1) {
-            const auto rgba = ctab->lookup(val[u][0]);
-            al = rgba[3];
-            if (al <= 0) continue;
-            if (alpha_exp != 1.0f) al = 1.0f - std::pow(1.0f - std::min(al, 1.0f), alpha_exp);
-            for (int c = 0; c < 3; ++c) ca[c] = rgba[c] * al;
-          } else {
-            al = std::clamp(val[u][3], 0.0f, 1.0f);
-            if (al <= 0) continue;
-            for (int c = 0; c < 3; ++c) ca[c] = std::clamp(val[u][c], 0.0f, al);
+        bool stopped = false;  // a ray of the row reached term
+        for (const auto& [s0, e0] : act)
+          for (int u = std::max(s0, lo); u < std::min(e0, hi); ++u) {
+            if (!ct.exists[u]) continue;
+            auto& o = out[u];
+            if (o[3] >= term) continue;  // terminated (at 1: saturated, further samples add exactly nothing)
+            float ca[3], al;
+            if constexpr (NC == 1) {
+              const auto rgba = ctab->lookup(val[u][0]);
+              al = rgba[3];
+              if (al <= 0) continue;
+              if (alpha_exp != 1.0f) al = 1.0f - std::pow(1.0f - std::min(al, 1.0f), alpha_exp);
+              for (int c = 0; c < 3; ++c) ca[c] = rgba[c] * al;
+            } else {
+              al = std::clamp(val[u][3], 0.0f, 1.0f);
+              if (al <= 0) continue;
+              for (int c = 0; c < 3; ++c) ca[c] = std::clamp(val[u][c], 0.0f, al);
+            }
+            const float t = 1.0f - o[3];
+            for (int c = 0; c < 3; ++c) o[c] += t * ca[c];
+            o[3] += t * al;
+            stopped |= o[3] >= term;
           }
-          const float t = 1.0f - o[3];
-          for (int c = 0; c < 3; ++c) o[c] += t * ca[c];
-          o[3] += t * al;
+        if (stopped && skip_stopped) {  // the row's live rays, without the ones that stopped
+          Runs& lv = live[size_t(r)];
+          tmp.clear();
+          for (const auto& [s, e] : lv) {
+            int open = -1;
+            for (int u = s; u < e; ++u) {
+              const bool on = out[u][3] < term;
+              if (on && open < 0) open = u;
+              if (!on && open >= 0) tmp.emplace_back(open, u), open = -1;
+            }
+            if (open >= 0) tmp.emplace_back(open, e);
+          }
+          std::swap(lv, tmp);
         }
       }
     }
@@ -235,8 +380,16 @@ float correction_exponent(const Factorization& fz, const RenderOptions& opts) {
 }  // namespace
 
 ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, const Kernel& kernel,
-                                const TransferFunction& tf, const RenderOptions& opts, int threads) {
+                                const TransferFunction& tf, const RenderOptions& opts, int threads,
+                                const SkipMap* skip) {
   ShearWarpResult res;
+  SkipMap own;
+  if (opts.empty_space_skipping && !skip) {
+    own = SkipMap::build(MinMaxBricks::build(vol), vol, tf, kernel, opts);
+    skip = &own;
+  }
+  if (skip && skip->transparent_bricks == 0) skip = nullptr;  // nothing to skip
+  const float term = static_cast<float>(opts.early_termination);
   res.baseplane = Image(fz.base_w, fz.base_h);
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, fz.base_h / 8 + 1));
@@ -256,7 +409,7 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
     for (int t = 1; t < threads; ++t) pool.emplace_back([&, t] { bands[t].run(); });
     bands[0].run();
     for (auto& th : pool) th.join();
-    for (auto& b : bands) res.samples += b.samples;
+    for (auto& b : bands) res.samples += b.samples, res.sums += b.sums;
   };
 
   if (opts.classification == "pre") {
@@ -274,11 +427,11 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       vtab[s] = {rgba[0] * al, rgba[1] * al, rgba[2] * al, al};
     }
     const bool empty0 = vtab[0][3] == 0 && vtab[0][0] == 0 && vtab[0][1] == 0 && vtab[0][2] == 0;
-    run_bands(Band<4>{vol, fz, kernel, vtab, nullptr, 1.0f, res.baseplane, 0, 0, 0, empty0});
+    run_bands(Band<4>{vol, fz, kernel, vtab, nullptr, 1.0f, res.baseplane, 0, 0, 0, 0, empty0, skip, term, opts.skip_stopped_rays});
   } else {
     std::vector<std::array<float, 1>> vtab(size_t(vol.max_value()) + 1);
     for (int s = 0; s <= vol.max_value(); ++s) vtab[s] = {float(s)};
-    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0, 0, ctab.rgba[0][3] <= 0});
+    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0, 0, 0, ctab.rgba[0][3] <= 0, skip, term, opts.skip_stopped_rays});
   }
   return res;
 }

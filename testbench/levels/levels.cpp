@@ -6,6 +6,7 @@
 
 #include "golden/error.h"
 #include "golden/shearwarp.h"
+#include "golden/skip.h"
 #include "levels/tlm_level.h"
 
 namespace ppconv {
@@ -20,9 +21,26 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
   const int threads = opt.threads;
   const auto t0 = std::chrono::steady_clock::now();
   if (level == "golden-float") {
-    auto res = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render, threads);
+    // the empty-space map, built once for the frame (its time is part of wall_s)
+    SkipMap skip;
+    double skip_s = 0;
+    if (p.render.empty_space_skipping) {
+      skip = SkipMap::build(MinMaxBricks::build(p.volume), p.volume, p.transfer, p.cfg.kernel, p.render);
+      skip_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    auto res = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render, threads,
+                               p.render.empty_space_skipping ? &skip : nullptr);
     r.baseplane = std::move(res.baseplane);
     r.samples = res.samples;
+    r.extra["golden_float"] = {
+        {"empty_space_skipping", p.render.empty_space_skipping},
+        {"bricks", skip.transparent.size()},
+        {"transparent_bricks", skip.transparent_bricks},
+        {"skip_build_s", skip_s},
+        {"early_termination", p.render.early_termination},
+        {"exact", p.render.early_termination >= 1.0},
+        {"sums", res.sums},
+    };
   } else if (level == "golden-fixed") {
     auto res = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
     r.baseplane = std::move(res.baseplane);
@@ -48,10 +66,13 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
   if (r.final_image.width == 0) r.final_image = warp_to_final(r.baseplane, p.fz, p.view.image_w, p.view.image_h);
   if (r.wall_s == 0) r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opt.compare) {
-    if (level == "golden-float") {
+    // against the exact golden-float image (no early ray termination)
+    RenderOptions exact = p.render;
+    exact.early_termination = 1.0;
+    if (level == "golden-float" && p.render.early_termination >= 1.0) {
       r.vs_float = compare_images(r.final_image, r.final_image);
     } else {
-      auto ref = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render, threads);
+      auto ref = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, exact, threads);
       r.vs_float = compare_images(r.final_image, warp_to_final(ref.baseplane, p.fz, p.view.image_w, p.view.image_h));
     }
   }

@@ -20,7 +20,8 @@ function(ppconv_test name label timeout)
 endfunction()
 
 ppconv_test(ppconv_golden_tests golden 600
-  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp)
+  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp
+  test_skip.cpp)
 target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
 ppconv_test(ppconv_vector_tests golden 600 test_vectors.cpp)
 ppconv_test(ppconv_scene_tests scene 600

@@ -119,7 +119,7 @@ void validate(const Volume& vol, const ViewSpec& view) {
 }  // namespace
 
 VolpackResult volpack_render(const Volume& vol, const TransferFunction& tf, const ViewSpec& view,
-                             VolpackPath path, int repeats) {
+                             VolpackPath path, int repeats, double max_ray_opacity) {
   validate(vol, view);
   const Factorization fz = factorize(view, vol.dims, -0.5, "volpack");
 
@@ -151,10 +151,10 @@ VolpackResult volpack_render(const Volume& vol, const TransferFunction& tf, cons
             "vpSetClassifierTable");
   ctx.check(vpSetLookupShader(vpc, 3, 1, 0, color.data(), static_cast<int>(color.size() * sizeof(float)), 0, nullptr, 0),
             "vpSetLookupShader");
-  // Keep every voxel with nonzero opacity, and let rays run to full opacity (VolPack only
-  // stops a ray once its float opacity reaches 1.0).
+  // Keep every voxel with nonzero opacity, and by default let rays run to full opacity (VolPack
+  // only stops a ray once its float opacity reaches VP_MAX_RAY_OPACITY).
   ctx.check(vpSetd(vpc, VP_MIN_VOXEL_OPACITY, 0.0), "vpSetd(VP_MIN_VOXEL_OPACITY)");
-  ctx.check(vpSetd(vpc, VP_MAX_RAY_OPACITY, 1.0), "vpSetd(VP_MAX_RAY_OPACITY)");
+  ctx.check(vpSetd(vpc, VP_MAX_RAY_OPACITY, max_ray_opacity), "vpSetd(VP_MAX_RAY_OPACITY)");
   ctx.check(vpEnable(vpc, VP_DEPTH_CUE, 0), "vpEnable(VP_DEPTH_CUE)");
   ctx.check(vpEnable(vpc, VP_SHADOW, 0), "vpEnable(VP_SHADOW)");
   set_view(ctx, fz, view);

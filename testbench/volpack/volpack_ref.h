@@ -19,7 +19,9 @@ struct VolpackResult {
 enum class VolpackPath { raw, classified };
 
 // 8-bit volumes only (VolPack's density field). view.perspective must be false.
+// max_ray_opacity: VolPack's early ray termination (VP_MAX_RAY_OPACITY; 1: a ray stops only once
+// its opacity reaches 1, VolPack's own default is 0.95).
 VolpackResult volpack_render(const Volume& vol, const TransferFunction& tf, const ViewSpec& view,
-                             VolpackPath path, int repeats = 1);
+                             VolpackPath path, int repeats = 1, double max_ray_opacity = 1.0);
 
 }  // namespace ppconv
