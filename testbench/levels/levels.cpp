@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 
 #include "golden/error.h"
 #include "golden/shearwarp.h"
@@ -80,6 +81,21 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
 }
 
 uint64_t peak_rss_bytes() {
+  // VmHWM: this process image's own high-water mark. getrusage's ru_maxrss carries the parent's
+  // across a vfork-and-exec (posix_spawn), so a child started by a large process (ppconv bench)
+  // would report the parent's peak.
+  if (FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    unsigned long long kb = 0;
+    bool found = false;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "VmHWM: %llu kB", &kb) == 1) {
+        found = true;
+        break;
+      }
+    std::fclose(f);
+    if (found) return uint64_t(kb) * 1024;
+  }
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);
   return uint64_t(ru.ru_maxrss) * 1024;
