@@ -11,6 +11,7 @@
 #include "golden/error.h"
 #include "frontend/estimate.h"
 #include "frontend/image_io.h"
+#include "frontend/bench.h"
 #include "frontend/render.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
@@ -55,7 +56,7 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
     std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
                 p.fz.perspective ? "perspective" : "parallel");
     if (r.cycles) {
-      const double rate = r.extra.contains("simulated_cycles_per_s") ? r.extra["simulated_cycles_per_s"].get<double>()
+      const double rate = r.extra.contains("sim_cycles_per_s") ? r.extra["sim_cycles_per_s"].get<double>()
                           : r.wall_s > 0                            ? *r.cycles / r.wall_s
                                                                     : 0.0;
       std::printf("cycles        %ld (%.2f M cycles/s simulated)\n", *r.cycles, rate / 1e6);
@@ -196,6 +197,8 @@ int main(int argc, char** argv) {
 
   ppconv::regress::RegressCli regress_opt;
   auto* regress = ppconv::regress::add_regress_command(app, regress_opt);
+  ppconv::BenchArgs bench_args;
+  auto* bench = ppconv::add_bench_subcommand(app, bench_args);
 
   try {
     app.parse(argc, argv);
@@ -280,6 +283,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*regress) return ppconv::regress::run_regress(regress_opt);
+    if (*bench) {
+      std::string cmdline;
+      for (int i = 0; i < argc; ++i) cmdline += (i ? " " : "") + std::string(argv[i]);
+      return ppconv::cmd_bench(bench_args, cmdline);
+    }
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());
       return 0;

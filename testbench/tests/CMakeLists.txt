@@ -23,7 +23,8 @@ function(ppconv_test name label timeout)
 endfunction()
 
 ppconv_test(ppconv_golden_tests golden 600
-  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp)
+  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp
+  test_skip.cpp)
 target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
 ppconv_test(ppconv_vector_tests golden 600 test_vectors.cpp)
 ppconv_test(ppconv_scene_tests scene 600
@@ -70,3 +71,7 @@ add_test(NAME regress_cli COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-regress.sh 
 set_tests_properties(regress_cli PROPERTIES TIMEOUT 600 LABELS regress)
 add_test(NAME regress_slurm COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
+
+# ppconv bench (the speed-for-accuracy trade): its rows' columns and deterministic values, its bad input.
+add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
