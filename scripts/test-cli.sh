@@ -389,14 +389,14 @@ expect_bad "--waves at a golden level" "$T/o-wgold" --waves -- \
 
 run table 1 --json
 check "table 1 --json exits 0" test "$rc" -eq 0
-json_checks "$T/out.txt" "table 1 --json: 80 cells {time, location, pipe, value} | len(j) == 80 and all(set(c) == {'time', 'location', 'pipe', 'value'} for c in j)
-table 1 --json: W0-D values are one string, W_s-c three | all(len(c['value']) == (1 if c['location'] == 'W0-D' else 3) for c in j)"
+json_checks "$T/out.txt" "table 1 --json: 80 cells {time, location, pipe, value} | len(j['rows']) == 80 and all(set(c) == {'time', 'location', 'pipe', 'value'} for c in j['rows'])
+table 1 --json: W0-D values are one string, W_s-c three | all(len(c['value']) == (1 if c['location'] == 'W0-D' else 3) for c in j['rows'])"
 run table 2 --json
-json_checks "$T/out.txt" "table 2 --json: values are [resampling, sheared] | len(j) == 48 and all(len(c['value']) == 2 for c in j) and j[0]['value'] == ['100', '0\u20200\u20200\u2020']"
+json_checks "$T/out.txt" "table 2 --json: values are [resampling, sheared] | len(j['rows']) == 48 and all(len(c['value']) == 2 for c in j['rows']) and j['rows'][0]['value'] == ['100', '0\u20200\u20200\u2020']"
 run table 3 --V 8 --Np 4 --json
-json_checks "$T/out.txt" "table 3 --V 8 --Np 4 --json: one row with the four delays | len(j) == 1 and {'V', 'Np', 'j_delay', 'k_delay', 'left_folding_delay', 'folding_delay'} <= set(j[0]) and (j[0]['j_delay'], j[0]['k_delay'], j[0]['left_folding_delay'], j[0]['folding_delay']) == (2, 16, 2, 1)"
+json_checks "$T/out.txt" "table 3 --V 8 --Np 4 --json: one row with the four delays | len(j['rows']) == 1 and {'V', 'Np', 'j_delay', 'k_delay', 'left_folding_delay', 'folding_delay'} <= set(j['rows'][0]) and (j['rows'][0]['j_delay'], j['rows'][0]['k_delay'], j['rows'][0]['left_folding_delay'], j['rows'][0]['folding_delay']) == (2, 16, 2, 1)"
 run table 4 --json --memory-cycle-ns 8
-json_checks "$T/out.txt" "table 4 --json: 18 entries {frames_per_s, Np, Vmax} | len(j) == 18 and all({'frames_per_s', 'Np', 'Vmax'} <= set(c) for c in j)"
+json_checks "$T/out.txt" "table 4 --json: 18 entries {frames_per_s, Np, Vmax} | len(j['rows']) == 18 and all({'frames_per_s', 'Np', 'Vmax'} <= set(c) for c in j['rows'])"
 run table 5
 check "table 5 exits 2" test "$rc" -eq 2
 check "table 5: one line" one_line "$T/err.txt"

@@ -32,8 +32,27 @@ extern const size_t kSceneCount = sizeof(kScenes) / sizeof(kScenes[0]);
 ")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp @ONLY)
 
+# ppconv --version: the project's version and the commit the build was configured from ("-dirty"
+# when the tree had uncommitted changes then; re-run cmake to refresh it).
+set(PPCONV_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
+                  OUTPUT_VARIABLE _commit RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_rc EQUAL 0)
+    set(PPCONV_GIT_COMMIT ${_commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} status --porcelain --untracked-files=no
+                    OUTPUT_VARIABLE _dirty RESULT_VARIABLE _rc2 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_rc2 EQUAL 0 AND NOT _dirty STREQUAL "")
+      string(APPEND PPCONV_GIT_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
 add_library(ppconv_frontend STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
-            render.cpp image_io.cpp)
+            render.cpp image_io.cpp report_meta.cpp data_dir.cpp table_verdict.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(ppconv_frontend PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_frontend PRIVATE ${PPCONV_WARNINGS})
 target_compile_definitions(ppconv_frontend PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,7 +17,9 @@
 #include "support/atomic_file.h"
 
 namespace ppconv {
-void write_exr(const Image& img, const std::string& path) {
+void write_exr(const Image& img, const std::string& path) { commit(write_exr_staged(img, path), path); }
+
+std::string write_exr_staged(const Image& img, const std::string& path) {
   const std::string tmp = temp_name(path);
   try {
     Imf::Array2D<Imf::Rgba> px(img.height, img.width);
@@ -34,7 +36,7 @@ void write_exr(const Image& img, const std::string& path) {
     std::filesystem::remove(tmp, ec);
     throw std::runtime_error("cannot write " + path + ": " + e.what());
   }
-  commit(tmp, path);
+  return tmp;
 }
 
 Image read_exr(const std::string& path) {
@@ -56,7 +58,9 @@ Image read_exr(const std::string& path) {
   }
 }
 
-void write_png(const Image& img, const std::string& path) {
+void write_png(const Image& img, const std::string& path) { commit(write_png_staged(img, path), path); }
+
+std::string write_png_staged(const Image& img, const std::string& path) {
   const std::string tmp = temp_name(path);
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write " + path);
@@ -87,7 +91,7 @@ void write_png(const Image& img, const std::string& path) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
-  commit(tmp, path);
+  return tmp;
 }
 
 }  // namespace ppconv

@@ -11,6 +11,9 @@
 #include "golden/error.h"
 #include "frontend/image_io.h"
 #include "frontend/render.h"
+#include "frontend/report_meta.h"
+#include "frontend/table_verdict.h"
+#include "frontend/version.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
 #include "levels/tables.h"
@@ -18,10 +21,9 @@
 
 namespace {
 
-int cmd_render(const std::string& scene_arg, std::string level, const std::string& out,
-               const std::vector<std::string>& sets, int threads, bool quiet, const ppconv::CycleOptions& copt) {
+int cmd_render(const ppconv::Scene& scene, std::string level, const std::string& out, nlohmann::json meta, int threads,
+               bool quiet, const ppconv::CycleOptions& copt) {
   using namespace ppconv;
-  const Scene scene = load_scene(scene_arg, sets);
   const bool from_scene = level.empty();
   if (from_scene) level = scene.render.level;
   bool known = false;
@@ -42,7 +44,11 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
   lo.threads = threads;
   lo.cycle = copt;
   const RenderRun r = render_level(p, level, lo);
-  write_outputs(p, r, out);
+  // the resolved scene records the level the run used: rerunning the report renders it again
+  Scene resolved = scene;
+  resolved.render.level = level;
+  meta["resolved_scene"] = scene_to_json(resolved);
+  write_outputs(p, r, out, meta);
   if (r.failure) {
     std::printf("FAIL: %s\n", r.failure->c_str());
     return 1;
@@ -53,12 +59,26 @@ int cmd_render(const std::string& scene_arg, std::string level, const std::strin
     std::printf("config        V=%d Np=%d M=%d kernel=%s %s\n", p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind),
                 p.fz.perspective ? "perspective" : "parallel");
     if (r.cycles) {
-      const double rate = r.extra.contains("simulated_cycles_per_s") ? r.extra["simulated_cycles_per_s"].get<double>()
-                          : r.wall_s > 0                            ? *r.cycles / r.wall_s
-                                                                    : 0.0;
-      std::printf("cycles        %ld (%.2f M cycles/s simulated)\n", *r.cycles, rate / 1e6);
+      // two rates, each saying what it divides by: sc_start's time alone, and the level's wall time
+      // (elaboration, loading the banks, the checker's golden-fixed frame included)
+      const bool sim = r.extra.contains("simulation_s") && r.extra.contains("simulated_cycles_per_s");
+      std::printf("cycles        %ld%s\n", *r.cycles, level == "tlm" ? " (estimated: the sum of the annotated delays)" : "");
+      if (sim)
+        std::printf("  rate        %.3f M cycles/s simulated (cycles / sc_start time, %.3f s)\n",
+                    r.extra["simulated_cycles_per_s"].get<double>() / 1e6, r.extra["simulation_s"].get<double>());
+      std::printf("  rate        %.3f M cycles/s wall (cycles / the level's wall time, %.3f s)\n",
+                  r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0, r.wall_s);
     }
-    std::printf("samples       %llu in %.3f s (%.1f M samples/s)\n", (unsigned long long)r.samples, r.wall_s,
+    if (r.extra.contains("cross_check")) {
+      const auto& cc = r.extra["cross_check"];
+      std::printf("cross-check   %s against %s (%s)\n", cc["result"].get<std::string>().c_str(),
+                  cc["against"].get<std::string>().c_str(), cc["observation"].get<std::string>().c_str());
+    }
+    if (r.extra.contains("rtl") && r.extra["rtl"].contains("lockstep") && r.extra["rtl"]["lockstep"].is_object())
+      std::printf("lock-step     %s cycles compared with %s, equal\n",
+                  r.extra["rtl"]["lockstep"]["compared_cycles"].dump().c_str(),
+                  r.extra["rtl"]["lockstep"]["against"].get<std::string>().c_str());
+    std::printf("samples       %llu in %.3f s (%.1f M samples/s wall)\n", (unsigned long long)r.samples, r.wall_s,
                 r.wall_s > 0 ? r.samples / r.wall_s / 1e6 : 0.0);
     if (r.extra.contains("waves"))
       std::printf("waves         %s (%s signals)\n  open with:   %s\n", r.extra["waves"]["dump"].get<std::string>().c_str(),
@@ -100,6 +120,9 @@ int main(int argc, char** argv) {
   CLI::App app{"ppconv: a hardware model of the parallel pipeline convolution for perspective shear-warp volume "
                "rendering (Ogata, Pfister, Lauer, Dohi, 2000)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("ppconv ") + ppconv::version() + " (commit " + ppconv::git_commit() + ")",
+                       "print ppconv's version and the git commit it was built from");
+  const std::vector<std::string> args(argv, argv + argc);
 
   auto* render = app.add_subcommand("render", "Render a scene at a model level; writes final.exr, baseplane.exr, "
                                               "final.png and report.json");
@@ -107,13 +130,20 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false;
-  render->add_option("SCENE", scene, "scene file (TOML) or builtin:NAME (see `ppconv scenes`)")->required();
+  std::string from_report;
+  render->add_option("SCENE", scene,
+                     "scene file (TOML), builtin:NAME (see `ppconv scenes`), or a report.json to rerun its run");
+  render->add_option("--from-report", from_report,
+                     "rerun the run REPORT.json records (its resolved scene, level, fault and threads; --set, --level "
+                     "and --threads override them)");
   render->add_option("--level", level,
                      "model level: golden-float, golden-fixed, raycast, tlm, cycle, rtl (default: the scene's "
                      "render.level, golden-float)");
   render->add_option("--out", out, "output folder (created if missing)")->capture_default_str();
   render->add_option("--set", sets, "override a scene key: section.key=value (repeatable)");
-  render->add_option("--threads", threads, "threads for the golden levels (0 = all cores)")->capture_default_str();
+  render->add_option("--threads", threads, "threads for the golden levels and the ray caster (0 = all cores; at most 1024)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   render->add_flag("--quiet", quiet, "no progress or summary");
   std::string fault_name;
   render->add_option("--fault", fault_name,
@@ -146,6 +176,10 @@ int main(int argc, char** argv) {
   vectors->add_option("--check", vcheck, "replay this folder on the verilated core and compare every cycle");
 
   auto* scenes = app.add_subcommand("scenes", "List the built-in scenes, one line each");
+  std::string show_scene;
+  bool show_resolved = false;
+  scenes->add_option("--show", show_scene, "print the built-in scene NAME (or builtin:NAME) as TOML, its file");
+  scenes->add_flag("--resolved", show_resolved, "with --show: every key, the defaults filled in");
   auto* faults = app.add_subcommand("faults", "List the fault catalogue (--fault NAME), one line each");
 
   auto* compare = app.add_subcommand("compare", "Compare two OpenEXR images: max abs error, RMSE, PSNR");
@@ -218,20 +252,42 @@ int main(int argc, char** argv) {
     };
     copt.fault = parse_fault(fault_name, "--fault");
     if (*render) {
-      if (!fault_name.empty() && level != "cycle" && level != "tlm" && level != "rtl")
+      // The scene (or the report to rerun) first: everything else is checked against it.
+      if (!from_report.empty() && !scene.empty())
+        throw ppconv::InputError(from_report, "--from-report", "takes the place of SCENE: give one of them");
+      const std::string scene_arg = scene.empty() ? from_report : scene;
+      if (scene_arg.empty()) throw ppconv::InputError("render", "SCENE", "needs SCENE (or --from-report REPORT.json)");
+      ppconv::Scene sc;
+      nlohmann::json meta = nlohmann::json::object();
+      if (!from_report.empty() || ppconv::is_report_path(scene_arg)) {
+        const ppconv::ReportRerun rr = ppconv::load_report(scene_arg, sets);
+        sc = rr.scene;
+        if (fault_name.empty()) fault_name = rr.fault;
+        if (threads == 0) threads = rr.threads;
+        copt.fault = parse_fault(fault_name, "--fault");
+        meta["rerun_of"] = scene_arg;
+      } else {
+        sc = ppconv::load_scene(scene_arg, sets);
+      }
+      const std::string eff_level = level.empty() ? sc.render.level : level;
+      if (!fault_name.empty() && eff_level != "cycle" && eff_level != "tlm" && eff_level != "rtl")
         throw ppconv::InputError(fault_name, "--fault",
                                  "faults are injected into the model under test: --level cycle, tlm or rtl");
-      if (!waves.empty() && !level.empty() && level != "cycle" && level != "rtl")
-        throw ppconv::InputError(waves, "--waves", "waves come from the cycle or rtl level (--level cycle, --level rtl)");
-      if ((lockstep || !coverage.empty()) && level != "rtl")
+      if (!waves.empty() && eff_level != "cycle" && eff_level != "rtl")
+        throw ppconv::InputError(waves, "--waves",
+                                 "waves come from the cycle or rtl level, this run is at " + eff_level +
+                                     " (add --level cycle or --level rtl)");
+      if ((lockstep || !coverage.empty()) && eff_level != "rtl")
         throw ppconv::InputError(lockstep ? "render" : coverage, lockstep ? "--lockstep" : "--coverage",
                                  "only the rtl level has it (--level rtl)");
-      if (level == "rtl" && !waves.empty() && (!copt.waves.scopes.empty() || !waves_window.empty()))
+      if (eff_level == "rtl" && !waves.empty() && (!copt.waves.scopes.empty() || !waves_window.empty()))
         throw ppconv::InputError(waves, copt.waves.scopes.empty() ? "--waves-window" : "--waves-scope",
                                  "the rtl level dumps the whole Verilog core for the whole run (Verilator's SystemC "
                                  "tracer); choose the signals in GTKWave (the .gtkw beside the dump groups them)");
-      if (!waves.empty()) level = level.empty() ? "cycle" : level;
-      return cmd_render(scene, level, out, sets, threads, quiet, copt);
+      meta["schema_version"] = ppconv::kReportSchemaVersion;
+      meta["overrides"] = sets;
+      meta["run"] = ppconv::run_metadata(args, threads, fault_name);
+      return cmd_render(sc, level, out, meta, threads, quiet, copt);
     }
     if (*vectors) {
       if (!vcheck.empty()) {
@@ -257,6 +313,20 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*scenes) {
+      if (show_resolved && show_scene.empty()) throw ppconv::InputError("scenes", "--resolved", "needs --show NAME");
+      if (!show_scene.empty()) {
+        const std::string name = show_scene.rfind("builtin:", 0) == 0 ? show_scene.substr(8) : show_scene;
+        for (const auto& s : ppconv::builtin_scenes())
+          if (name == s.name) {
+            if (show_resolved)
+              std::printf("# builtin:%s, every key\n%s", s.name,
+                          ppconv::scene_to_toml(ppconv::load_scene(std::string("builtin:") + s.name)).c_str());
+            else
+              std::printf("%s", s.toml);
+            return 0;
+          }
+        throw ppconv::InputError(show_scene, "--show", "unknown built-in scene (see `ppconv scenes`)");
+      }
       for (const auto& s : ppconv::builtin_scenes()) std::printf("builtin:%-20s %s\n", s.name, ppconv::builtin_description(s).c_str());
       return 0;
     }
@@ -267,30 +337,57 @@ int main(int argc, char** argv) {
     }
     if (*compare) return cmd_compare(ia, ib, max_rmse, json);
     if (*table) {
-      if ((tV > 0) != (tNp > 0)) throw ppconv::InputError("--V", "--Np", "Table 3 needs both --V and --Np");
-      if (!(tm > 0) || !std::isfinite(tm) || tm > 1e6)
-        throw ppconv::InputError("--memory-cycle-ns", "--memory-cycle-ns", "must be a positive number of ns");
+      // every option a table does not use is an error (it would be accepted and ignored)
+      const std::string tname = "table " + std::to_string(table_n);
+      const auto given = [&](const char* o) { return table->count(o) > 0; };
+      if ((given("--V") || given("--Np")) && table_n != 3)
+        throw ppconv::InputError(tname, given("--V") ? "--V" : "--Np",
+                                 "only Table 3 measures one configuration (--V and --Np)");
+      if (given("--memory-cycle-ns") && table_n != 4)
+        throw ppconv::InputError(tname, "--memory-cycle-ns", "only Table 4 depends on the memory cycle T_m");
+      if (given("--level") && table_n != 1)
+        throw ppconv::InputError(tname, "--level", "only Table 1 has a choice of level (Tables 2-4 run at the cycle level)");
+      if (!table_fault.empty() && table_n != 3)
+        throw ppconv::InputError(tname, "--fault", "only Table 3 measures a faulted design");
+      if ((tV > 0) != (tNp > 0) || (given("--V") && tV < 1) || (given("--Np") && tNp < 1))
+        throw ppconv::InputError(tname, given("--V") && tV > 0 ? "--Np" : "--V",
+                                 "Table 3 measures one configuration with both --V and --Np (positive)");
+      if (!(tm >= 0.001) || !std::isfinite(tm) || tm > 1e6 || std::fabs(tm * 1000 - std::round(tm * 1000)) > 1e-6)
+        throw ppconv::InputError(tname, "--memory-cycle-ns",
+                                 "must be a whole number of picoseconds in 0.001..1000000 ns (SystemC's time "
+                                 "resolution is 1 ps)");
       if (tV > 0 && (tNp > tV || tV % tNp != 0 || tV > 1024 || (tNp & (tNp - 1)) != 0))
-        throw ppconv::InputError("--V", "--Np", "N_p must be a power of two that divides V (V <= 1024)");
+        throw ppconv::InputError(tname, "--Np", "N_p must be a power of two that divides V (V <= 1024)");
       const ppconv::hw::Fault tf = parse_fault(table_fault, "--fault");
-      if (tf != ppconv::hw::FAULT_NONE && table_n != 3) throw ppconv::InputError(table_fault, "--fault", "only Table 3 measures a faulted design");
       if (table_level != "cycle" && table_level != "rtl")
         throw ppconv::InputError(table_level, "--level", "the tables run at the cycle or the rtl level");
-      if (table_level == "rtl" && table_n != 1)
-        throw ppconv::InputError(table_level, "--level", "only Table 1 is measured on the Verilog core so far");
       nlohmann::json t = table_n == 1   ? ppconv::table1(table_level == "rtl")
                          : table_n == 2 ? ppconv::table2()
                          : table_n == 3 ? ppconv::table3(tV, tNp, tf)
                                         : ppconv::table4(tm);
-      if (table_json) std::printf("%s\n", t.dump(1).c_str());
-      else {
+      // the verdict: the simulated table against the paper's (exit 1 on a mismatch)
+      const nlohmann::json verdict = ppconv::table_verdict(table_n, t, tm);
+      const std::string result = verdict["result"].get<std::string>();
+      if (table_json) {
+        std::printf("%s\n", nlohmann::json({{"table", table_n}, {"rows", t}, {"verdict", verdict}}).dump(1).c_str());
+      } else {
         std::string text = ppconv::format_table(table_n, t);
         const std::string from = "from the cycle level's registers";
         if (table_level == "rtl" && text.find(from) != std::string::npos)
           text.replace(text.find(from), from.size(), "from the Verilog core's registers (rtl, table_np4_m3_v4)");
         std::printf("%s", text.c_str());
+        if (result == "match")
+          std::printf("verdict: match: all %s compared against %s\n", verdict["compared"].dump().c_str(),
+                      verdict["against"].get<std::string>().c_str());
+        else if (result == "not compared")
+          std::printf("verdict: not compared: %s\n", verdict["reason"].get<std::string>().c_str());
+        else {
+          std::printf("verdict: MISMATCH: %s of %s differ from %s\n", verdict["mismatch_count"].dump().c_str(),
+                      verdict["compared"].dump().c_str(), verdict["against"].get<std::string>().c_str());
+          for (const auto& m : verdict["mismatches"]) std::printf("  %s\n", m.get<std::string>().c_str());
+        }
       }
-      return 0;
+      return result == "mismatch" ? 1 : 0;
     }
   } catch (const ppconv::InputError& e) {
     std::fprintf(stderr, "ppconv: error: %s\n", e.what());

@@ -5,11 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "golden/error.h"
 #include "frontend/image_io.h"
 #include "support/atomic_file.h"
+#include "support/interrupt.h"
+
+#include <zlib.h>
 
 namespace ppconv {
 
@@ -30,6 +34,10 @@ Prepared prepare(const Scene& scene) {
     throw InputError(scene.file, "kernel.name",
                      "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
   p.fz = factorize(scene.view, d, k.phi(), scene.file);
+  if (p.fz.base_w < 1 || p.fz.base_h < 1 || first.base_w < 1 || first.base_h < 1)
+    throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
+                     "the view gives an empty base plane (" + std::to_string(p.fz.base_w) + "x" +
+                         std::to_string(p.fz.base_h) + ")");
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
                     scene.file, scene.hardware.V, std::max(p.fz.base_w, p.fz.base_h));
   return p;
@@ -108,18 +116,75 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
   return j;
 }
 
-void write_outputs(const Prepared& p, const RenderRun& r, const std::string& dir) {
+void check_output_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (dir.empty()) throw InputError(dir, "--out", "the output folder's name is empty");
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError(dir, "--out", "exists and is not a folder");
+    if (access(dir.c_str(), W_OK) != 0) throw InputError(dir, "--out", "the output folder is not writable");
+    for (const char* n : kOutputNames) {
+      const fs::path f = fs::path(dir) / n;
+      if (fs::exists(fs::symlink_status(f, ec)) && !fs::is_regular_file(f, ec))
+        throw InputError(dir, "--out", std::string("its ") + n + " is not a regular file (a folder?): it would not be replaced");
+    }
+    return;
+  }
+  // the nearest folder that exists must let us create the rest
+  fs::path up = fs::absolute(dir, ec).parent_path();
+  while (!up.empty() && !fs::exists(up, ec) && up != up.parent_path()) up = up.parent_path();
+  if (!fs::is_directory(up, ec)) throw InputError(dir, "--out", "cannot create the output folder (" + up.string() + " is not a folder)");
+  if (access(up.c_str(), W_OK) != 0)
+    throw InputError(dir, "--out", "cannot create the output folder (" + up.string() + " is not writable)");
+}
+
+namespace {
+// CRC-32 (zlib's) and size of a file, for the manifest
+nlohmann::json file_digest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> buf(1 << 16);
+  uLong crc = crc32(0L, Z_NULL, 0);
+  uint64_t bytes = 0;
+  while (in) {
+    in.read(buf.data(), std::streamsize(buf.size()));
+    const auto n = in.gcount();
+    if (n <= 0) break;
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), uInt(n));
+    bytes += uint64_t(n);
+  }
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08lx", (unsigned long)crc);
+  return {{"bytes", bytes}, {"crc32", hex}};
+}
+}  // namespace
+
+void write_outputs(const Prepared& p, const RenderRun& r, const std::string& dir, const nlohmann::json& extra) {
+  check_output_folder(dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError(dir, "--out", "cannot create the output folder (" + (ec ? ec.message() : "not a folder") + ")");
   if (access(dir.c_str(), W_OK) != 0) throw InputError(dir, "--out", "the output folder is not writable");
+  remove_stale_temporaries(dir);
   const auto path = [&](const char* n) { return (std::filesystem::path(dir) / n).string(); };
-  write_exr(r.final_image, path("final.exr"));
+  // Every file under its temporary name first; then renamed into place, report.json last: it is
+  // the manifest of the set (each file's size and CRC-32), so a report always names the images
+  // beside it. A signal while staging leaves nothing (the temporaries are removed); the renames
+  // run to the end before a signal ends the process.
+  std::vector<std::pair<std::string, std::string>> staged;  // temporary, final name
+  staged.emplace_back(write_exr_staged(r.final_image, path("final.exr")), "final.exr");
   // The ray caster has no base plane: its baseplane.exr is a 1x1 placeholder.
-  write_exr(r.baseplane.width ? r.baseplane : Image(1, 1), path("baseplane.exr"));
-  write_png(r.final_image, path("final.png"));
-  write_text_atomic(path("report.json"), make_report(p, r).dump(2) + "\n");
+  staged.emplace_back(write_exr_staged(r.baseplane.width ? r.baseplane : Image(1, 1), path("baseplane.exr")),
+                      "baseplane.exr");
+  staged.emplace_back(write_png_staged(r.final_image, path("final.png")), "final.png");
+  nlohmann::json report = make_report(p, r);
+  for (const auto& [k, v] : extra.items()) report[k] = v;
+  nlohmann::json manifest = nlohmann::json::object();
+  for (const auto& [tmp, name] : staged) manifest[name] = file_digest(tmp);
+  report["outputs"] = manifest;
+  staged.emplace_back(write_text_staged(path("report.json"), report.dump(2) + "\n"), "report.json");
+  CriticalSection cs;
+  for (const auto& [tmp, name] : staged) commit(tmp, path(name.c_str()));
 }
 
 }  // namespace ppconv

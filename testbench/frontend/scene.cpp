@@ -11,6 +11,8 @@
 #define TOML_EXCEPTIONS 1
 #include <toml++/toml.h>
 
+#include <nlohmann/json.hpp>
+
 #include "golden/error.h"
 
 namespace ppconv {
@@ -177,7 +179,7 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
     v.size = r.int3("volume", "size", v.size);
   }
   v.period = r.integer("volume", "period", v.period);
-  if (v.period < 1) r.fail("volume.period", "must be at least 1");
+  if (v.period < 1 || v.period > 2048) r.fail("volume.period", "must be in 1..2048");
   if (v.source == "builtin") {
     if (v.name != "cube" && v.name != "checker" && v.name != "sphere" && v.name != "engine" && v.name != "blobs")
       r.fail("volume.name", "unknown phantom '" + v.name + "' (expected cube, checker, sphere, blobs or engine)");
@@ -197,7 +199,13 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   s.view.yaw = r.number("view", "yaw", 30);
   s.view.pitch = r.number("view", "pitch", 20);
   s.view.distance = r.number("view", "distance", 2.0);
+  // degrees: one turn either way is every view there is (a huge angle loses its precision)
+  if (std::fabs(s.view.yaw) > 360) r.fail("view.yaw", "must be in -360..360 degrees");
+  if (std::fabs(s.view.pitch) > 360) r.fail("view.pitch", "must be in -360..360 degrees");
   if (s.view.perspective && !(s.view.distance > 0)) r.fail("view.distance", "must be positive");
+  // farther than this the perspective view is a parallel one to double precision (the base
+  // plane's extent degenerates): use view.projection = "parallel"
+  if (s.view.distance > 1e4) r.fail("view.distance", "must be at most 10000 volume sides (farther is parallel)");
   if (const auto* n = r.node("view", "image")) {
     const auto* a = n->as_array();
     if (!a || a->size() != 2 || !(*a)[0].as_integer() || !(*a)[1].as_integer())
@@ -217,9 +225,15 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   s.hardware.pipelines = r.integer("hardware", "pipelines", s.hardware.pipelines);
   if (s.hardware.pipelines < 1 || s.hardware.pipelines > 256) r.fail("hardware.pipelines", "must be in 1..256");
   s.hardware.memory_cycle_ns = r.number("hardware", "memory_cycle_ns", s.hardware.memory_cycle_ns);
-  if (!(s.hardware.memory_cycle_ns > 0)) r.fail("hardware.memory_cycle_ns", "must be positive");
+  {
+    // SystemC's time resolution is 1 ps: T_m is a whole number of picoseconds
+    const double tm = s.hardware.memory_cycle_ns;
+    if (!(tm >= 0.001) || tm > 1e6 || std::fabs(tm * 1000 - std::round(tm * 1000)) > 1e-6)
+      r.fail("hardware.memory_cycle_ns",
+             "must be a whole number of picoseconds in 0.001..1000000 ns (SystemC's time resolution is 1 ps)");
+  }
   s.hardware.V = r.integer("hardware", "V", 0);
-  if (s.hardware.V < 0) r.fail("hardware.V", "must be 0 (auto) or a positive side");
+  if (s.hardware.V < 0 || s.hardware.V > 1024) r.fail("hardware.V", "must be 0 (auto) or a side in 1..1024");
   // formats
   auto& f = s.format;
   f.weight_frac_bits = r.integer("format", "weight_frac_bits", f.weight_frac_bits);
@@ -285,7 +299,48 @@ void apply_override(toml::table& t, const std::string& ov, const std::string& fi
   s->insert_or_assign(key, *parsed.get("v"));
 }
 
+// JSON (report.json's resolved_scene) to the TOML table the scene reader takes.
+toml::array json_to_toml_array(const nlohmann::json& a, const std::string& file, const std::string& field);
+void json_to_toml_insert(toml::table& t, const std::string& key, const nlohmann::json& v, const std::string& file,
+                         const std::string& field);
+void json_to_toml_push(toml::array& t, const nlohmann::json& v, const std::string& file, const std::string& field) {
+  if (v.is_object()) throw InputError(file, field, "a table inside an array is not a scene value");
+  if (v.is_array()) t.push_back(json_to_toml_array(v, file, field));
+  else if (v.is_boolean()) t.push_back(v.get<bool>());
+  else if (v.is_number_float()) t.push_back(v.get<double>());
+  else if (v.is_number_integer()) t.push_back(v.get<int64_t>());
+  else if (v.is_string()) t.push_back(v.get<std::string>());
+  else throw InputError(file, field, "null is not a scene value");
+}
+toml::array json_to_toml_array(const nlohmann::json& a, const std::string& file, const std::string& field) {
+  toml::array out;
+  for (const auto& e : a) json_to_toml_push(out, e, file, field);
+  return out;
+}
+void json_to_toml_insert(toml::table& t, const std::string& key, const nlohmann::json& v, const std::string& file,
+                         const std::string& field) {
+  if (v.is_object()) {
+    toml::table sub;
+    for (const auto& [k, x] : v.items()) json_to_toml_insert(sub, k, x, file, field + "." + k);
+    t.insert_or_assign(key, std::move(sub));
+  } else if (v.is_array()) t.insert_or_assign(key, json_to_toml_array(v, file, field));
+  else if (v.is_boolean()) t.insert_or_assign(key, v.get<bool>());
+  else if (v.is_number_float()) t.insert_or_assign(key, v.get<double>());
+  else if (v.is_number_integer()) t.insert_or_assign(key, v.get<int64_t>());
+  else if (v.is_string()) t.insert_or_assign(key, v.get<std::string>());
+  else throw InputError(file, field, "null is not a scene value");
+}
+
 }  // namespace
+
+Scene parse_scene_json(const nlohmann::json& j, const std::string& file, const std::string& dir,
+                       const std::vector<std::string>& overrides) {
+  if (!j.is_object()) throw InputError(file, "resolved_scene", "must be an object of sections");
+  toml::table t;
+  for (const auto& [k, v] : j.items()) json_to_toml_insert(t, k, v, file, "resolved_scene." + k);
+  for (const auto& ov : overrides) apply_override(t, ov, file);
+  return from_table(t, file, dir);
+}
 
 Scene parse_scene_toml(const std::string& text, const std::string& file, const std::string& dir,
                        const std::vector<std::string>& overrides) {
@@ -311,6 +366,11 @@ Scene load_scene(const std::string& scene, const std::vector<std::string>& overr
       }
     throw InputError(scene, "scene", "unknown built-in scene '" + name + "' (see `ppconv scenes`)");
   }
+  // A folder or a FIFO is not a scene: refused before it is opened (a FIFO would block).
+  std::error_code ec;
+  const auto st = std::filesystem::status(scene, ec);
+  if (!ec && std::filesystem::is_directory(st)) throw InputError(scene, "scene", "is a folder, not a scene file");
+  if (!ec && !std::filesystem::is_regular_file(st)) throw InputError(scene, "scene", "is not a regular file");
   std::ifstream in(scene, std::ios::binary);
   if (!in) throw InputError(scene, "scene", "cannot open scene file");
   std::stringstream ss;

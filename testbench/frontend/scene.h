@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "golden/format.h"
 #include "golden/kernel.h"
 #include "golden/options.h"
@@ -52,6 +54,10 @@ struct Scene {
 // value (strings may be bare). Throws InputError naming the file and field.
 Scene load_scene(const std::string& scene, const std::vector<std::string>& overrides = {});
 Scene parse_scene_toml(const std::string& text, const std::string& file, const std::string& dir,
+                       const std::vector<std::string>& overrides = {});
+// A scene given as JSON of the TOML's shape (report.json's "resolved_scene"): objects are tables,
+// integers stay integers; the same keys, checks and overrides as a TOML file.
+Scene parse_scene_json(const nlohmann::json& j, const std::string& file, const std::string& dir,
                        const std::vector<std::string>& overrides = {});
 Volume load_scene_volume(const Scene& s);
 

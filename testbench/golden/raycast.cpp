@@ -1,6 +1,8 @@
 // The sample-order ray caster (ARCHITECTURE.md §1), the image reference.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -42,7 +44,11 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
   };
   const Vec3 c = fz.eye_frame_origin;
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // at most one thread per image row (a thread with no row has nothing to do)
+  threads = std::max(1, std::min(threads, height));
   std::vector<uint64_t> counts(threads, 0);
+  std::atomic<int> next_row{0};  // the rows are handed out one at a time: each pixel's value does not
+                                 // depend on which thread computes it
 
   auto sample_at = [&](const Vec3& p, double footprint) -> float {
     if (mips.empty() || footprint <= 1.0) return trilinear(vol, p[0], p[1], p[2]);
@@ -59,7 +65,7 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
   };
 
   auto worker = [&](int t) {
-    for (int y = t; y < height; y += threads)
+    for (int y = next_row++; y < height; y = next_row++)
       for (int x = 0; x < width; ++x) {
         std::array<double, 4> sum{0, 0, 0, 0};
         for (int sy = 0; sy < ss; ++sy)
@@ -108,7 +114,12 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
       }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  pool.reserve(size_t(threads));
+  try {
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  } catch (const std::system_error&) {
+    // the system refused a thread: the threads started and this one render every row
+  }
   worker(0);
   for (auto& th : pool) th.join();
   if (samples_out) {

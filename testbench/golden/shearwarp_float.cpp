@@ -1,6 +1,7 @@
 // golden-float: the exact (float) shear-warp reference with separable M-tap resampling.
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -253,7 +254,13 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       bands.back().w1 = w1;
     }
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back([&, t] { bands[t].run(); });
+    int started = 1;
+    try {
+      for (int t = 1; t < threads; ++t, ++started) pool.emplace_back([&, t] { bands[t].run(); });
+    } catch (const std::system_error&) {
+      // the system refused a thread: this one renders the bands no thread took
+    }
+    for (int t = started; t < threads; ++t) bands[t].run();
     bands[0].run();
     for (auto& th : pool) th.join();
     for (auto& b : bands) res.samples += b.samples;

@@ -3,15 +3,31 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "golden/error.h"
 
 namespace ppconv {
 
+namespace {
+// A folder, a FIFO or a device is not a volume file: refused before it is opened (opening a FIFO
+// blocks until a writer comes, reading a device may never end).
+void require_regular_file(const std::string& path, const std::string& scene_file) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec) return;  // absent: the open below names it
+  if (std::filesystem::is_directory(st))
+    throw InputError(scene_file, "volume.path", "'" + path + "' is a folder, not a volume file");
+  if (!std::filesystem::is_regular_file(st))
+    throw InputError(scene_file, "volume.path", "'" + path + "' is not a regular file (a FIFO or a device?)");
+}
+}  // namespace
+
 Volume load_raw(const std::string& path, std::array<int, 3> dims, int bits, const std::string& scene_file) {
   for (int d : dims)
     if (d < 1 || d > 1024) throw InputError(scene_file, "volume.dims", "each dimension must be in 1..1024");
+  require_regular_file(path, scene_file);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(scene_file, "volume.path", "cannot open raw volume '" + path + "'");
   const auto size = static_cast<uint64_t>(in.tellg());
@@ -39,6 +55,7 @@ Volume load_raw(const std::string& path, std::array<int, 3> dims, int bits, cons
 // VolPack .den: a 62-byte header of int16 (version 1, orig/extr/map min, max, len, warps) and an
 // int32 map_length, in the writer's byte order (version 0x0100 means swapped), then uint8 data.
 Volume load_den(const std::string& path, const std::string& scene_file) {
+  require_regular_file(path, scene_file);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(scene_file, "volume.path", "cannot open .den volume '" + path + "'");
   const auto size = static_cast<uint64_t>(in.tellg());

@@ -8,6 +8,8 @@
 
 #include "cosim/cosim.h"
 #include "golden/error.h"
+#include "support/interrupt.h"
+#include "support/progress.h"
 #include "levels/host.h"
 #include "levels/levels.h"
 #include "levels/lockstep.h"
@@ -220,8 +222,14 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     mon.cosim = nullptr;
   };
   if (!opt.waves.path.empty() && !rtl.config) {
+    // a window that starts after the frame's end would dump nothing: refused before the dump opens
+    if (opt.waves.first > uint64_t(bound))
+      throw InputError(std::to_string(opt.waves.first) + ":" + std::to_string(opt.waves.last), "--waves-window",
+                       "starts after the frame's end (this frame lasts at most " + std::to_string(bound) +
+                           " cycles, cycles 0.." + std::to_string(bound - 1) + ")");
     probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
     probe->clk(clk);
+    probe->check_scopes();
   }
   r.core = {{"V_max", params.V_max}, {"base_max", params.base_max}, {"folds", params.folds},
             {"stage_bits", params.stage_bits}, {"dda_bits", params.dda_bits}, {"dda_frac_bits", params.dda_frac_bits},
@@ -245,18 +253,42 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     rtl_model->trace_open(opt.waves.path, "", 0);  // the whole core (the front door refuses a scope)
   }
   const auto ts = std::chrono::steady_clock::now();
-  if (opt.progress && bound > 1000000) {
-    // in tenths, so that a long frame says how far it is (sc_start continues where it stopped)
-    long done = 0;
-    for (int part = 1; part <= 10 && sc_core::sc_get_status() != sc_core::SC_STOPPED; ++part) {
-      const long upto = bound * part / 10;
-      sc_core::sc_start(cycle * double(upto - done));
-      done = upto;
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-      std::fprintf(stderr, "ppconv: cycle: %3d%% (%ld of at most %ld cycles, %.1f s)\n", part * 10, done, bound, s);
+  {
+    // sc_start in slices of simulated time (sc_start continues where it stopped), each about 50 ms
+    // of wall time: between them the progress line, and a SIGINT or SIGTERM stops the run here
+    // (the waves closed, so that what was simulated opens in GTKWave).
+    Progress progress(opt.core == "rtl" ? "rtl" : "cycle", "cycles", uint64_t(bound), opt.progress);
+    long done = 0, chunk = 1024;
+    while (done <= bound && sc_core::sc_get_status() != sc_core::SC_STOPPED) {
+      const long step = std::min(chunk, bound + 1 - done);
+      const auto c0 = std::chrono::steady_clock::now();
+      sc_core::sc_start(cycle * double(step));
+      done += step;
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      if (dt < 0.025 && chunk < (1L << 24)) chunk *= 2;
+      else if (dt > 0.1 && chunk > 64) chunk /= 2;
+      progress.update(uint64_t(std::min(done, bound)));
+      if (interrupted()) {
+        progress.finish();
+        std::string where = "cycle " + std::to_string(host.edge()) + " of at most " + std::to_string(bound);
+        if (frames.size() > 1) where += ", frame " + std::to_string(host.frame_index());
+        if (!rtl.config)
+          where += ", slice " + std::to_string(sys.cycle_core().address_generator.slice()) + " of " +
+                   std::to_string(frames[size_t(std::min<int>(host.frame_index(), int(frames.size()) - 1))]->fz.Nk);
+        if (probe) {
+          CriticalSection cs;  // the dump is closed and renamed whole before the process ends
+          probe->finish();
+          where += "; waves of cycles 0.." + std::to_string(host.edge() - 1) + " in " + opt.waves.path;
+        }
+        if (rtl_model && !opt.waves.path.empty()) {
+          CriticalSection cs;
+          rtl_model->trace_close();
+          where += "; waves in " + opt.waves.path;
+        }
+        throw Interrupted(interrupt_signal(), where);
+      }
     }
-  } else {
-    sc_core::sc_start(cycle * double(bound + 1));
+    progress.finish();
   }
   r.sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
   if (rtl_model && !opt.waves.path.empty()) {

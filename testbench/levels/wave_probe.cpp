@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "golden/error.h"
 #include "support/atomic_file.h"
 
 namespace ppconv {
@@ -68,6 +69,18 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, System& sys, const WaveOption
   SC_METHOD(tick);
   sensitive << clk.neg();
   dont_initialize();
+}
+
+void WaveProbe::check_scopes() {
+  const auto unmatched = w_->unmatched_scopes();
+  if (unmatched.empty()) return;
+  w_->discard();
+  const std::string core = std::string(sys_.core.name());
+  const int np = sys_.core.params().Np;
+  throw InputError(unmatched.front(), "--waves-scope",
+                   "matches no signal of this core (N_p = " + std::to_string(np) + ": " + core + ".pipe[0] .. " + core +
+                       ".pipe[" + std::to_string(np - 1) + "], " + core + ".address_generator, " + core +
+                       ".clk_i, ...; the names are the README's wave signals)");
 }
 
 void WaveProbe::tick() {

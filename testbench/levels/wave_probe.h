@@ -40,6 +40,9 @@ class WaveProbe : public sc_core::sc_module {
   // Closes the dump and writes the GTKWave save file beside it (groups per pipeline and
   // stage); returns the .gtkw path.
   std::string finish();
+  // An InputError (exit 2) for a --waves-scope prefix that matches none of this core's signals;
+  // the dump is discarded first (no file is left).
+  void check_scopes();
   uint64_t signals() const { return w_->signals(); }
   SideBandDecoder sideband;  // the running frame's (set by the runner at frame start)
 

@@ -15,7 +15,7 @@ set(_fstapi ${PPCONV_FSTAPI_DIR}/fstapi.c ${PPCONV_FSTAPI_DIR}/fastlz.c ${PPCONV
 # Third-party C: none of the project's warnings.
 set_source_files_properties(${_fstapi} PROPERTIES COMPILE_OPTIONS "-w")
 
-add_library(ppconv_support STATIC wave_writer.cpp atomic_file.cpp ${_fstapi})
+add_library(ppconv_support STATIC wave_writer.cpp atomic_file.cpp interrupt.cpp progress.cpp ${_fstapi})
 target_include_directories(ppconv_support PUBLIC ${PROJECT_SOURCE_DIR}/testbench PRIVATE ${PPCONV_FSTAPI_DIR})
 # fstapi.c includes FST_CONFIG_INCLUDE (default <config.h>): use the one next to it.
 target_compile_definitions(ppconv_support PRIVATE FST_CONFIG_INCLUDE="fst_config.h")

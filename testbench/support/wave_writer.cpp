@@ -2,6 +2,8 @@
 // wave_writer.h.
 #include "support/wave_writer.h"
 
+#include "support/interrupt.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -193,6 +195,7 @@ WaveWriter::WaveWriter(const std::string& path, Format format, double cycle_ns)
   if (path.empty()) throw std::invalid_argument("wave dump: empty file name");
 
   tmp_path_ = temp_name(path_);
+  register_temporary(tmp_path_);  // removed if the run is interrupted before close()
   be_ = std::make_unique<Backend>();
   be_->fmt = format_;
   if (format_ == Format::vcd) {
@@ -230,6 +233,14 @@ void WaveWriter::set_scopes(std::vector<std::string> prefixes) {
   for (auto& p : prefixes)
     while (!p.empty() && p.back() == '.') p.pop_back();
   scopes_ = std::move(prefixes);
+  scope_used_.assign(scopes_.size(), false);
+}
+
+std::vector<std::string> WaveWriter::unmatched_scopes() const {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < scopes_.size(); ++i)
+    if (!scope_used_[i]) out.push_back(scopes_[i]);
+  return out;
 }
 
 void WaveWriter::set_window(uint64_t first, uint64_t last) {
@@ -252,11 +263,8 @@ int WaveWriter::declare(const std::string& name, Kind kind, int bits) {
   scopes_locked_ = true;
   if (!scopes_.empty()) {
     bool keep = false;
-    for (const auto& p : scopes_)
-      if (prefix_matches(p, name)) {
-        keep = true;
-        break;
-      }
+    for (size_t i = 0; i < scopes_.size(); ++i)
+      if (prefix_matches(scopes_[i], name)) keep = true, scope_used_[i] = true;
     if (!keep) return -1;
   }
   if (index_.count(name))
@@ -503,10 +511,27 @@ void WaveWriter::close() {
   }
   if (err.empty() && std::rename(tmp_path_.c_str(), path_.c_str()) != 0)
     err = "cannot rename " + tmp_path_ + ": " + std::strerror(errno);
+  unregister_temporary(tmp_path_);
   if (!err.empty()) {
     std::remove(tmp_path_.c_str());
     throw std::runtime_error("wave dump '" + path_ + "': " + err);
   }
+}
+
+void WaveWriter::discard() {
+  if (closed_) return;
+  closed_ = true;
+  Backend& b = *be_;
+  if (format_ == Format::vcd) {
+    if (b.f) std::fclose(b.f);
+    b.f = nullptr;
+  } else if (b.fst) {
+    fstWriterClose(b.fst);
+    b.fst = nullptr;
+  }
+  std::remove(tmp_path_.c_str());
+  std::remove((tmp_path_ + ".hier").c_str());
+  unregister_temporary(tmp_path_);
 }
 
 // --------------------------------------------------------------------------------- .gtkw files

@@ -56,6 +56,11 @@ class WaveWriter {
   // Writes what is pending, closes the dump and renames it to path(); idempotent.
   // std::runtime_error if the file cannot be finished or renamed.
   void close();
+  // Closes the dump and removes it (its temporary files included) instead of publishing it: for a
+  // run that ends in an error before it simulated anything. Idempotent; after close(), a no-op.
+  void discard();
+  // The scope prefixes (set_scopes) no declaration so far has matched.
+  std::vector<std::string> unmatched_scopes() const;
 
   // Scope filter (before the first declaration, else std::logic_error): a signal is dumped only
   // if its name starts with one of the prefixes at a component boundary ("top.pipe[2]" takes
@@ -153,6 +158,7 @@ class WaveWriter {
   int timescale_exp_ = -9;
   uint64_t ticks_per_cycle_ = 1;
   std::vector<std::string> scopes_;
+  std::vector<bool> scope_used_;  // per prefix: some declaration matched it
   bool scopes_locked_ = false;  // a declaration was made
   uint64_t first_ = 0, last_ = UINT64_MAX;
   std::vector<Decl> decls_;

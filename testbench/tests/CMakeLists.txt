@@ -53,3 +53,8 @@ set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
+
+# The front door (issue 12): reports that rerun their run, the run's metadata, hostile inputs.
+ppconv_test(ppconv_frontdoor_tests scene 600 test_frontdoor.cpp)
+add_test(NAME cli_frontdoor COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-frontdoor.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_frontdoor PROPERTIES TIMEOUT 600 LABELS cli)

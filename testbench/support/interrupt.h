@@ -1,0 +1,50 @@
+// ppconv — SIGINT and SIGTERM: a run stops within a second, says where it stopped, publishes no
+// partial output and exits 130 (SIGINT) or 143 (SIGTERM).
+//
+// The handler only records the signal. The levels that can stop cleanly poll interrupted() (the
+// cycle level between slices of simulated time: it closes its waves, so that GTKWave opens what
+// was simulated, and throws Interrupted). A watchdog thread covers every other phase: if the run
+// has not stopped `grace` after the signal (a golden level in the middle of a frame), it removes
+// the temporaries registered here (no partial file stays behind), prints where the run was
+// (set_phase) and exits with 128 + the signal. A second signal exits at once the same way.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace ppconv {
+
+void install_interrupt_handling(double grace_s = 0.8);
+int interrupt_signal();  // 0, SIGINT or SIGTERM
+inline bool interrupted() { return interrupt_signal() != 0; }
+int interrupt_exit_status();  // 128 + the signal (130, 143)
+
+// What the run is doing (printed by the watchdog if it has to stop the run itself).
+void set_phase(const std::string& what);
+
+// Files a run has under a temporary name: removed if the run is interrupted.
+void register_temporary(const std::string& path);
+void unregister_temporary(const std::string& path);
+// Removes them now (the front door, on its way out after an Interrupted).
+void remove_temporaries();
+
+// While one is alive the watchdog waits (a dump being closed, the outputs being renamed into
+// place): the process ends after it, with the set whole.
+class CriticalSection {
+ public:
+  CriticalSection();
+  ~CriticalSection();
+  CriticalSection(const CriticalSection&) = delete;
+  CriticalSection& operator=(const CriticalSection&) = delete;
+};
+
+// Thrown by a level that stopped cleanly on a signal; `where` says where (cycle, slice).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int sig, const std::string& where) : std::runtime_error(where), sig_(sig) {}
+  int signal() const { return sig_; }
+
+ private:
+  int sig_;
+};
+
+}  // namespace ppconv

@@ -1,0 +1,58 @@
+#include "support/progress.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace ppconv {
+
+std::string format_duration(double s) {
+  char b[64];
+  if (!(s >= 0) || !std::isfinite(s)) return "?";
+  if (s < 60) std::snprintf(b, sizeof b, "%.1f s", s);
+  else if (s < 3600) std::snprintf(b, sizeof b, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else std::snprintf(b, sizeof b, "%d h %02d min", int(s) / 3600, int(s) % 3600 / 60);
+  return b;
+}
+
+Progress::Progress(std::string what, std::string unit, uint64_t total, bool enabled)
+    : what_(std::move(what)), unit_(std::move(unit)), total_(total), enabled_(enabled), tty_(isatty(2) == 1),
+      t0_(std::chrono::steady_clock::now()), last_(t0_) {}
+
+void Progress::update(uint64_t done) {
+  if (!enabled_ || finished_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double el = std::chrono::duration<double>(now - t0_).count();
+  if (el < 2.0) return;
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (printed_ && since < (tty_ ? 0.5 : 10.0)) return;
+  last_ = now;
+  const double rate = el > 0 ? double(done) / el : 0;
+  char line[256];
+  if (total_ > 0) {
+    const double left = rate > 0 ? double(total_ > done ? total_ - done : 0) / rate : -1;
+    std::snprintf(line, sizeof line, "ppconv: %s: %llu of at most %llu %s (%.0f%%), %.3g %s/s, %s elapsed, at most %s left",
+                  what_.c_str(), (unsigned long long)done, (unsigned long long)total_, unit_.c_str(),
+                  100.0 * double(done) / double(total_), rate, unit_.c_str(), format_duration(el).c_str(),
+                  format_duration(left).c_str());
+  } else {
+    std::snprintf(line, sizeof line, "ppconv: %s: %llu %s, %.3g %s/s, %s elapsed", what_.c_str(),
+                  (unsigned long long)done, unit_.c_str(), rate, unit_.c_str(), format_duration(el).c_str());
+  }
+  if (tty_) std::fprintf(stderr, "\r\033[K%s", line);
+  else std::fprintf(stderr, "%s\n", line);
+  std::fflush(stderr);
+  printed_ = true;
+}
+
+void Progress::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (printed_ && tty_) {
+    std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+}
+
+}  // namespace ppconv
