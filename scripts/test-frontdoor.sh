@@ -166,5 +166,136 @@ run render builtin:fig11a --out "$T/fig11a" --quiet
 check "... with the built-in scene's bits" same_files "$T/shown" "$T/fig11a" final.exr baseplane.exr
 expect_bad "scenes --show of an unknown scene" "" nosuch --show -- scenes --show nosuch
 
+# ------------------------------------------------------------------ mistakes that used to succeed
+expect_bad "--waves-scope matching no signal" "$T/o-scope9" "top.core.pipe[9]" --waves-scope -- \
+  render base.toml --level cycle --waves "$T/o-scope9/w.fst" --waves-scope 'top.core.pipe[9]' --out "$T/o-scope9"
+expect_bad "--waves-scope: one prefix of a list matching nothing" "$T/o-scope2" "top.pipe" --waves-scope -- \
+  render base.toml --level cycle --waves "$T/o-scope2/w.fst" --waves-scope 'top.core.pipe[1],top.pipe' --out "$T/o-scope2"
+expect_bad "--waves-window after the frame" "$T/o-win" --waves-window "at most" -- \
+  render base.toml --level cycle --waves "$T/o-win/w.fst" --waves-window 9000000:9000100 --out "$T/o-win"
+expect_bad "--waves without a level that has waves" "$T/o-wlevel" --waves golden-float -- \
+  render base.toml --waves "$T/o-wlevel/w.fst" --out "$T/o-wlevel"
+expect_bad "table 1 --V 8 --Np 4 (options Table 1 does not use)" "" "table 1" --V -- table 1 --V 8 --Np 4
+expect_bad "table 2 --memory-cycle-ns" "" "table 2" --memory-cycle-ns -- table 2 --memory-cycle-ns 4
+expect_bad "table 3 --level rtl" "" "table 3" --level -- table 3 --level rtl
+expect_bad "table 4 --fault" "" "table 4" --fault -- table 4 --fault folding+1
+expect_bad "table 4 --memory-cycle-ns 0" "" --memory-cycle-ns -- table 4 --memory-cycle-ns 0
+check "... names the option once" test "$(grep -o -- '--memory-cycle-ns' "$T/err.txt" | wc -l)" -eq 1
+expect_bad "table 4 --memory-cycle-ns below a picosecond" "" --memory-cycle-ns picosecond -- table 4 --memory-cycle-ns 0.0001
+
+# ------------------------------------------------------------------ hostile inputs
+expect_bad "--threads 100000 at the ray caster" "$T/o-thr" --threads -- \
+  render base.toml --level raycast --threads 100000 --out "$T/o-thr"
+run render base.toml --level raycast --threads 1024 --out "$T/o-thr2" --quiet
+check "--threads 1024 at the ray caster renders (capped at the rows)" test "$rc" -eq 0
+expect_bad "view.yaw = 1e308" "$T/o-yaw" base.toml view.yaw -- render base.toml --set view.yaw=1e308 --out "$T/o-yaw"
+expect_bad "view.distance = 1e17" "$T/o-dist" base.toml view.distance -- \
+  render base.toml --set view.projection=perspective --set view.distance=1e17 --out "$T/o-dist"
+expect_bad "memory cycle below 1 ps at the cycle level" "$T/o-tm" base.toml hardware.memory_cycle_ns -- \
+  render base.toml --level cycle --set hardware.memory_cycle_ns=0.0001 --out "$T/o-tm"
+expect_bad "memory cycle below 1 ps at the tlm level" "$T/o-tm2" base.toml hardware.memory_cycle_ns -- \
+  render base.toml --level tlm --set hardware.memory_cycle_ns=1e-9 --out "$T/o-tm2"
+mkdir -p adir
+expect_bad "a folder as the scene" "$T/o-dir" adir scene -- render adir --out "$T/o-dir"
+mkdir -p fifo
+mkfifo fifo/v.raw
+printf '[volume]\nsource = "raw"\npath = "v.raw"\ndims = [4, 4, 4]\n' >fifo/s.toml
+# (a blocked open would hang: the timeout makes that a failure, not a hung suite)
+"$PPCONV" render fifo/s.toml --out "$T/o-fifo" </dev/null >"$T/out.txt" 2>"$T/err.txt" &
+fpid=$!
+( sleep 20; kill -9 $fpid 2>/dev/null ) &
+wpid=$!
+wait $fpid
+rc=$?
+kill $wpid 2>/dev/null
+check "a FIFO as the volume: exit 2 without blocking" test "$rc" -eq 2
+check "... naming volume.path" grep -qF "volume.path" "$T/err.txt"
+mkdir -p "$T/o-taken/final.exr"
+run render base.toml --out "$T/o-taken"
+check "an output name taken by a folder: exit 2 before any work" test "$rc" -eq 2
+check "... one line naming --out" bash -c "one_line() { [ \"\$(wc -l <\"\$1\")\" -eq 1 ]; }; one_line '$T/err.txt' && grep -qF -- --out '$T/err.txt'"
+check "... and nothing else written" test "$(ls -A "$T/o-taken")" = "final.exr"
+printf 'x' >"$T/notadir"
+expect_bad "--out names a file" "" notadir --out -- render base.toml --out "$T/notadir"
+
+# ------------------------------------------------------------------ verdicts
+run table 1
+check "table 1 exits 0" test "$rc" -eq 0
+check "table 1 prints its verdict against vectors/" grep -qE '^verdict: match: all 80 compared against .*vectors/table1/expected.json' "$T/out.txt"
+run table 2 --json
+json_checks "$T/out.txt" "table 2 --json carries the verdict | j['verdict']['result'] == 'match' and j['verdict']['compared'] == 48 and j['verdict']['against'].endswith('vectors/table2/expected.json')"
+run table 3 --V 16 --Np 4 --json
+check "table 3 --V 16 --Np 4 exits 0" test "$rc" -eq 0
+json_checks "$T/out.txt" "table 3's verdict is on the paper's formulas | j['verdict']['result'] == 'match' and j['verdict']['compared'] == 4"
+run table 3 --V 16 --Np 4 --fault folding+1
+check "table 3 of a faulted design exits 1" test "$rc" -eq 1
+check "... printing the mismatch" grep -qF "folding_delay measured 2, the paper's formula 1" "$T/out.txt"
+run render base.toml --level cycle --out "$T/o-sum"
+check "the cycle summary prints the cross-check" grep -qE '^cross-check +bit-exact against golden-fixed' "$T/out.txt"
+check "the cycle summary labels the simulated rate" grep -qE 'M cycles/s simulated \(cycles / sc_start time' "$T/out.txt"
+check "the cycle summary labels the wall rate" grep -qE "M cycles/s wall \(cycles / the level's wall time" "$T/out.txt"
+run render base.toml --level tlm --out "$T/o-sumt"
+check "the tlm summary prints the cross-check" grep -qE '^cross-check +bit-exact against golden-fixed' "$T/out.txt"
+check "the tlm summary says its cycles are estimated" grep -qE '^cycles +[0-9]+ \(estimated' "$T/out.txt"
+
+# ------------------------------------------------------------------ signals, published sets
+# run_bg SECONDS SIGNAL ARGS...: starts ppconv ARGS, sends SIGNAL after SECONDS; sets rc and
+# `stop_s`, the time from the signal to the process's end
+run_bg() {
+  local wait_s=$1 sig=$2
+  shift 2
+  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt" &
+  local pid=$!
+  sleep "$wait_s"
+  local t0
+  t0=$(date +%s%N)
+  kill -s "$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  stop_s=$(( ($(date +%s%N) - t0) / 1000000 ))
+}
+W="$T/sigint"
+mkdir -p "$W"
+printf 'earlier\n' >"$W/final.exr"
+printf 'earlier\n' >"$W/report.json"
+printf 'mine\n' >"$W/notes.txt"
+run_bg 4 INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
+check "SIGINT at the cycle level: exit 130" test "$rc" -eq 130
+check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
+check "... says where it stopped" grep -qE 'interrupted by SIGINT at cycle [0-9]+ of at most [0-9]+, slice [0-9]+ of 256' "$T/err.txt"
+check "... leaves the earlier final.exr untouched" test "$(cat "$W/final.exr")" = earlier
+check "... leaves the earlier report.json untouched" test "$(cat "$W/report.json")" = earlier
+check "... leaves the user's file untouched" test "$(cat "$W/notes.txt")" = mine
+check "... no temporaries, no new image" test "$(ls -A "$W" | sort | tr '\n' ' ')" = "final.exr notes.txt report.json w.fst w.gtkw "
+if command -v fst2vcd >/dev/null; then
+  check "... the waves of what was simulated open (fst2vcd)" bash -c "fst2vcd '$W/w.fst' | grep -q 'top.core' 2>/dev/null || fst2vcd '$W/w.fst' | grep -q 'scope module core'"
+fi
+G="$T/sigterm"
+mkdir -p "$G"
+printf 'earlier\n' >"$G/final.png"
+run_bg 2 TERM render builtin:sphere256 --level raycast --set render.raycast_supersample=4 --threads 1 --out "$G"
+check "SIGTERM at the ray caster: exit 143" test "$rc" -eq 143
+check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1200
+check "... says so on stderr" grep -qF "interrupted by SIGTERM" "$T/err.txt"
+check "... leaves only the earlier output" test "$(ls -A "$G" | tr '\n' ' ')" = "final.png "
+check "... untouched" test "$(cat "$G/final.png")" = earlier
+
+# stale temporaries of an ended process are removed, a user's files kept
+S="$T/stale"
+mkdir -p "$S"
+sh -c 'exit 0' &
+deadpid=$!
+wait $deadpid
+: >"$S/.final.exr.tmp$deadpid"
+: >"$S/w.fst.tmp-$deadpid-0"
+: >"$S/w.fst.tmp-$deadpid-0.hier"
+: >"$S/.keep.tmp"
+run render base.toml --out "$S" --quiet
+check "a render into a folder with stale temporaries exits 0" test "$rc" -eq 0
+check "... removes them and keeps the rest" test "$(ls -A "$S" | sort | tr '\n' ' ')" = ".keep.tmp baseplane.exr final.exr final.png report.json "
+json_checks "$S/report.json" "report.json is the manifest of the set | sorted(j['outputs']) == ['baseplane.exr', 'final.exr', 'final.png'] and all(len(v['crc32']) == 8 and v['bytes'] > 0 for v in j['outputs'].values())
+the manifest's sizes are the files' | all(__import__('os').path.getsize('$S/' + k) == v['bytes'] for k, v in j['outputs'].items())
+the manifest's CRC-32s are the files' | all('%08x' % __import__('zlib').crc32(open('$S/' + k, 'rb').read()) == v['crc32'] for k, v in j['outputs'].items())"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -2,6 +2,7 @@
 // 2 bad input (one line naming the file and the field), 3 internal error.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "frontend/report_meta.h"
 #include "frontend/table_verdict.h"
 #include "frontend/version.h"
+#include "support/interrupt.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
 #include "levels/tables.h"
@@ -34,16 +36,27 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
     throw InputError(scene.file, from_scene ? "render.level" : "--level",
                      "level '" + level + "' is not available (this build has " + list + ")");
   }
+  // the output folder and its names are checked before any work
+  check_output_folder(out);
   // Progress goes to stderr only once the input is known good: a bad input stays one line.
+  set_phase("the preparation of " + scene.file + " (loading the volume, the view)");
   const Prepared p = prepare(scene);
-  if (!quiet)
-    std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
-                 p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
+  const auto announce = [&p, level, quiet] {
+    if (!quiet)
+      std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
+                   p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
+  };
   LevelOptions lo;
   lo.compare = true;
   lo.threads = threads;
   lo.cycle = copt;
+  // the cycle and rtl levels check the waves' scope and window against the elaborated core:
+  // their line comes once the simulation starts
+  if (level == "cycle" || level == "rtl") lo.cycle.on_simulate = announce;
+  else announce();
+  set_phase("the " + level + " render of " + scene.file);
   const RenderRun r = render_level(p, level, lo);
+  set_phase("the writing of the outputs to " + out);
   // the resolved scene records the level the run used: rerunning the report renders it again
   Scene resolved = scene;
   resolved.render.level = level;
@@ -123,6 +136,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ppconv ") + ppconv::version() + " (commit " + ppconv::git_commit() + ")",
                        "print ppconv's version and the git commit it was built from");
   const std::vector<std::string> args(argv, argv + argc);
+  // SIGINT, SIGTERM: the run stops within a second, no partial output, exit 130 or 143
+  ppconv::install_interrupt_handling();
 
   auto* render = app.add_subcommand("render", "Render a scene at a model level; writes final.exr, baseplane.exr, "
                                               "final.png and report.json");
@@ -392,6 +407,11 @@ int main(int argc, char** argv) {
   } catch (const ppconv::InputError& e) {
     std::fprintf(stderr, "ppconv: error: %s\n", e.what());
     return 2;
+  } catch (const ppconv::Interrupted& e) {
+    ppconv::remove_temporaries();
+    std::fprintf(stderr, "ppconv: interrupted by %s at %s; no image or report written\n",
+                 e.signal() == SIGINT ? "SIGINT" : "SIGTERM", e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ppconv: internal error: %s\n", e.what());
     return 3;

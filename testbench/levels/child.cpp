@@ -1,12 +1,16 @@
 #include "levels/child.h"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+#include "support/interrupt.h"
 
 namespace ppconv {
 
@@ -21,6 +25,12 @@ json in_child(const std::function<json()>& f) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork() failed");
   if (pid == 0) {
+    // the child ends with its parent (an interrupted ppconv leaves no simulation running) and on
+    // SIGINT / SIGTERM itself (the parent reports the interruption)
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    if (getppid() == 1) _exit(3);  // the parent ended before prctl
     close(fds[0]);
     int rc = 0;
     std::string out;
@@ -50,6 +60,7 @@ json in_child(const std::function<json()>& f) {
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
+  if (text.empty() && interrupted()) throw Interrupted(interrupt_signal(), "a simulation in a child process (pid " + std::to_string(pid) + ")");
   if (text.empty()) throw std::runtime_error("simulation child process failed");
   json j = json::parse(text);
   if (j.is_object() && j.contains("error")) throw std::runtime_error(j["error"].get<std::string>());

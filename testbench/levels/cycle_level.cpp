@@ -252,6 +252,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     if (!parent.empty()) std::filesystem::create_directories(parent);
     rtl_model->trace_open(opt.waves.path, "", 0);  // the whole core (the front door refuses a scope)
   }
+  if (opt.on_simulate) opt.on_simulate();
   const auto ts = std::chrono::steady_clock::now();
   {
     // sc_start in slices of simulated time (sc_start continues where it stopped), each about 50 ms
@@ -270,7 +271,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       progress.update(uint64_t(std::min(done, bound)));
       if (interrupted()) {
         progress.finish();
-        std::string where = "cycle " + std::to_string(host.edge()) + " of at most " + std::to_string(bound);
+        std::string where = "cycle " + std::to_string(done) + " of at most " + std::to_string(bound);
         if (frames.size() > 1) where += ", frame " + std::to_string(host.frame_index());
         if (!rtl.config)
           where += ", slice " + std::to_string(sys.cycle_core().address_generator.slice()) + " of " +
@@ -278,7 +279,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
         if (probe) {
           CriticalSection cs;  // the dump is closed and renamed whole before the process ends
           probe->finish();
-          where += "; waves of cycles 0.." + std::to_string(host.edge() - 1) + " in " + opt.waves.path;
+          where += "; waves up to cycle " + std::to_string(done - 1) + " in " + opt.waves.path;
         }
         if (rtl_model && !opt.waves.path.empty()) {
           CriticalSection cs;

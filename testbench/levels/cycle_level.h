@@ -42,6 +42,9 @@ struct CycleOptions {
   // Called once the system is elaborated, before the simulation starts (the tables attach their
   // recorders here); the host's frame 0 starts at its edge host.frames()[0].start.
   std::function<void(hw::System&, Host&)> on_elaborate;
+  // Called once everything is checked and built, just before the simulation starts (the front
+  // door prints its "rendering..." line here, so that an input error stays one line).
+  std::function<void()> on_simulate;
 };
 
 struct CycleFrame {

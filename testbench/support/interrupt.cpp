@@ -17,6 +17,7 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 volatile std::sig_atomic_t g_count = 0;
 std::atomic<int> g_critical{0};
+std::atomic<bool> g_ack{false};
 std::mutex g_mu;
 std::set<std::string>& temporaries() {
   static std::set<std::string> t;
@@ -68,20 +69,19 @@ void install_interrupt_handling(double grace_s) {
       const auto t0 = clock::now();
       while (g_count < 2 && std::chrono::duration<double>(clock::now() - t0).count() < grace_s)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      // a dump being closed or the outputs being renamed: let it finish (at most 30 s)
+      // a dump being closed, the outputs being renamed, or the run stopping by itself: let it
+      // finish (at most 30 s; a second signal ends it at once)
       const auto t1 = clock::now();
-      while (g_critical.load() > 0 && std::chrono::duration<double>(clock::now() - t1).count() < 30)
+      while ((g_critical.load() > 0 || g_ack.load()) && g_count < 2 &&
+             std::chrono::duration<double>(clock::now() - t1).count() < 30)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (g_critical.load() == 0) {
-        // the main thread may be on its way out with an Interrupted: give it a moment
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
       stop_now(g_signal);
     }).detach();
   });
 }
 
 int interrupt_signal() { return g_signal; }
+void acknowledge_interrupt() { g_ack = true; }
 
 CriticalSection::CriticalSection() { ++g_critical; }
 CriticalSection::~CriticalSection() { --g_critical; }

@@ -27,6 +27,9 @@ void unregister_temporary(const std::string& path);
 // Removes them now (the front door, on its way out after an Interrupted).
 void remove_temporaries();
 
+// The run is stopping by itself (an Interrupted is on its way to main): the watchdog waits.
+void acknowledge_interrupt();
+
 // While one is alive the watchdog waits (a dump being closed, the outputs being renamed into
 // place): the process ends after it, with the set whole.
 class CriticalSection {
@@ -40,7 +43,8 @@ class CriticalSection {
 // Thrown by a level that stopped cleanly on a signal; `where` says where (cycle, slice).
 class Interrupted : public std::runtime_error {
  public:
-  Interrupted(int sig, const std::string& where) : std::runtime_error(where), sig_(sig) {}
+  // (it tells the watchdog that the run is stopping by itself: it then waits for it, up to 30 s)
+  Interrupted(int sig, const std::string& where) : std::runtime_error(where), sig_(sig) { acknowledge_interrupt(); }
   int signal() const { return sig_; }
 
  private:
