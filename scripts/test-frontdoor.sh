@@ -297,5 +297,15 @@ json_checks "$S/report.json" "report.json is the manifest of the set | sorted(j[
 the manifest's sizes are the files' | all(__import__('os').path.getsize('$S/' + k) == v['bytes'] for k, v in j['outputs'].items())
 the manifest's CRC-32s are the files' | all('%08x' % __import__('zlib').crc32(open('$S/' + k, 'rb').read()) == v['crc32'] for k, v in j['outputs'].items())"
 
+# a long run says so near its start, and shows its progress on stderr (plain lines off a terminal)
+export PPCONV_WARN_AFTER_S=3  # the limit (60 s) lowered, so that a 20 s run shows the warning
+run_bg 6 INT render builtin:sphere256 --level cycle --out "$T/long"
+unset PPCONV_WARN_AFTER_S
+check "a run over the limit warns near its start" grep -qE '^ppconv: cycle: this run will take up to [0-9.]+ (s|min)' "$T/err.txt"
+check "... and shows its progress (done, rate, time left)" grep -qE '^ppconv: cycle: [0-9]+ of at most [0-9]+ cycles \([0-9]+%\), .* cycles/s, .* elapsed, at most .* left$' "$T/err.txt"
+check "... and stops on SIGINT (exit 130)" test "$rc" -eq 130
+PPCONV_WARN_AFTER_S=3 run_bg 6 INT render builtin:sphere256 --level cycle --out "$T/long" --quiet
+check "--quiet silences the warning and the progress" test -z "$(grep -v 'interrupted by SIGINT' "$T/err.txt")"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

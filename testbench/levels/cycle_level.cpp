@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -259,6 +260,9 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     // of wall time: between them the progress line, and a SIGINT or SIGTERM stops the run here
     // (the waves closed, so that what was simulated opens in GTKWave).
     Progress progress(opt.core == "rtl" ? "rtl" : "cycle", "cycles", uint64_t(bound), opt.progress);
+    // a run of over a minute says so (PPCONV_WARN_AFTER_S sets the limit, for the tests)
+    const char* warn_env = std::getenv("PPCONV_WARN_AFTER_S");
+    progress.warn_if_longer_than(warn_env && *warn_env ? std::atof(warn_env) : 60.0);
     long done = 0, chunk = 1024;
     while (done <= bound && sc_core::sc_get_status() != sc_core::SC_STOPPED) {
       const long step = std::min(chunk, bound + 1 - done);

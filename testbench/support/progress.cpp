@@ -24,6 +24,14 @@ void Progress::update(uint64_t done) {
   if (!enabled_ || finished_) return;
   const auto now = std::chrono::steady_clock::now();
   const double el = std::chrono::duration<double>(now - t0_).count();
+  if (warn_s_ >= 0 && !warned_ && el >= 1.0 && total_ > 0 && done > 0) {
+    warned_ = true;
+    const double left = double(total_ > done ? total_ - done : 0) * el / double(done);
+    if (left > warn_s_)
+      std::fprintf(stderr, "ppconv: %s: this run will take up to %s more (%llu %s at %.3g %s/s); Ctrl-C stops it\n",
+                   what_.c_str(), format_duration(left).c_str(), (unsigned long long)total_, unit_.c_str(),
+                   double(done) / el, unit_.c_str());
+  }
   if (el < 2.0) return;
   const double since = std::chrono::duration<double>(now - last_).count();
   if (printed_ && since < (tty_ ? 0.5 : 10.0)) return;

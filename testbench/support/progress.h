@@ -15,11 +15,15 @@ class Progress {
   ~Progress() { finish(); }
   void update(uint64_t done);
   void finish();  // ends the updating line (a newline on a terminal)
+  // Once the rate is measured (after about a second), a run whose remaining time exceeds
+  // `limit_s` says so once: how long, and that Ctrl-C stops it.
+  void warn_if_longer_than(double limit_s) { warn_s_ = limit_s; }
 
  private:
   std::string what_, unit_;
   uint64_t total_;
-  bool enabled_, tty_, printed_ = false, finished_ = false;
+  bool enabled_, tty_, printed_ = false, finished_ = false, warned_ = false;
+  double warn_s_ = -1;
   std::chrono::steady_clock::time_point t0_, last_;
 };
 

@@ -228,3 +228,56 @@ TEST(HostileInput, AWholePicosecondMemoryCycleIsAccepted) {
 }
 
 }  // namespace
+
+#include "frontend/data_dir.h"
+#include "frontend/table_verdict.h"
+
+namespace {
+
+nlohmann::json expected_of(const std::string& table) {
+  const std::string dir = find_data_dir("vectors");
+  std::ifstream in(dir + "/" + table + "/expected.json");
+  return nlohmann::json::parse(in);
+}
+
+// The verdict can fail: the paper's own cells match, one changed cell is a mismatch naming it.
+TEST(TableVerdict, Table1MatchesThePapersCellsAndNamesAChangedOne) {
+  nlohmann::json rows = expected_of("table1");
+  EXPECT_EQ(table_verdict(1, rows, 8.0)["result"], "match");
+  rows[5]["value"][0] = "v999";
+  const nlohmann::json v = table_verdict(1, rows, 8.0);
+  EXPECT_EQ(v["result"], "mismatch");
+  EXPECT_EQ(v["mismatch_count"], 1);
+  EXPECT_NE(v["mismatches"][0].get<std::string>().find("v999"), std::string::npos);
+  rows.erase(rows.size() - 1);
+  EXPECT_EQ(table_verdict(1, rows, 8.0)["result"], "mismatch");  // a missing cell
+}
+
+TEST(TableVerdict, Table4IsJudgedOnTheReadPeriodModelAtThePapersMemoryCycle) {
+  nlohmann::json rows = expected_of("table4");
+  EXPECT_EQ(table_verdict(4, rows, 8.0)["result"], "match");
+  EXPECT_EQ(table_verdict(4, rows, 10.0)["result"], "not compared");
+  rows[0]["Vmax"] = rows[0]["Vmax"].get<int>() + 1;
+  EXPECT_EQ(table_verdict(4, rows, 8.0)["result"], "mismatch");
+}
+
+TEST(TableVerdict, Table3IsJudgedOnThePapersFormulas) {
+  nlohmann::json row = {{"V", 16}, {"Np", 4}, {"j_delay", 4}, {"k_delay", 64}, {"left_folding_delay", 4},
+                        {"folding_delay", 1}, {"tap_paths_consistent", true},
+                        {"formula", {{"j_delay", 4}, {"k_delay", 64}, {"left_folding_delay", 4}, {"folding_delay", 1}}}};
+  EXPECT_EQ(table_verdict(3, nlohmann::json::array({row}), 8.0)["result"], "match");
+  row["k_delay"] = 65;
+  EXPECT_EQ(table_verdict(3, nlohmann::json::array({row}), 8.0)["result"], "mismatch");
+}
+
+TEST(DataDir, FindsTheVectorsAndHonoursPpconvDataDir) {
+  EXPECT_FALSE(find_data_dir("vectors").empty());
+  const fs::path d = fs::temp_directory_path() / ("ppconv-data-" + std::to_string(getpid()));
+  fs::create_directories(d / "vectors");
+  setenv("PPCONV_DATA_DIR", d.c_str(), 1);
+  EXPECT_EQ(find_data_dir("vectors"), (d / "vectors").string());
+  unsetenv("PPCONV_DATA_DIR");
+  fs::remove_all(d);
+}
+
+}  // namespace
