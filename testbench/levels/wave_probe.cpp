@@ -16,17 +16,24 @@ WaveProbe::WaveProbe(sc_core::sc_module_name name, System& sys, const WaveOption
                                           std::filesystem::absolute(opt.path).parent_path()),
                                       std::make_unique<WaveWriter>(opt.path, cycle_ns))) {
   const CoreParams& P = sys.core.params();
-  w_->set_scopes(opt.scopes);
+  // the cycle counter is dumped whatever the scope (it is what a user reads the time in)
+  std::vector<std::string> scopes = opt.scopes;
+  const std::string counter = std::string(sys.name()) + ".cycle";
+  if (!scopes.empty()) scopes.push_back(counter);
+  w_->set_scopes(scopes);
   w_->set_window(opt.first, opt.last);
   const std::string core = std::string(sys.core.name());
   const std::string ag = core + ".address_generator";
+  WaveGroup clock{"clock", {}};
   WaveGroup top{"core", {}};
   auto add = [&](WaveGroup& g, const std::string& n, int bits, bool is_signed) {
     const int h = bits == 1 ? w_->add_bool(n) : w_->add_int(n, bits, is_signed);
     if (h >= 0) g.signals.push_back(n);  // the save file names what was dumped
     return h;
   };
-  clk_ = add(top, core + ".clk_i", 1, false);
+  cycle_sig_ = add(clock, counter, 32, true);  // the cycle number from 0, shown in decimal (an integer)
+  clk_ = add(clock, core + ".clk_i", 1, false);
+  if (!clock.signals.empty()) gtkw_groups_.push_back(clock);
   start_ = add(top, core + ".frame_start_i", 1, false);
   done_ = add(top, core + ".frame_done_o", 1, false);
   ag_cycle_ = add(top, ag + ".cycle_q", 32, true);
@@ -88,6 +95,7 @@ void WaveProbe::tick() {
   if (!w_->active(c)) return;  // outside the window: O(1)
   const CoreParams& P = sys_.core.params();
   const Core& core = sys_.cycle_core();
+  w_->set(cycle_sig_, int64_t(c));
   w_->set(clk_, int64_t(1));
   w_->set(start_, int64_t(sys_.frame_start.read()));
   w_->set(done_, int64_t(sys_.frame_done.read()));

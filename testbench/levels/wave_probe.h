@@ -55,7 +55,7 @@ class WaveProbe : public sc_core::sc_module {
   hw::System& sys_;
   uint64_t first_ = 0;
   std::unique_ptr<WaveWriter> w_;
-  int clk_, start_, done_, ag_cycle_, ag_slice_, ag_row_, ag_g_;
+  int cycle_sig_, clk_, start_, done_, ag_cycle_, ag_slice_, ag_row_, ag_g_;
   std::vector<int> bank_req_, bank_data_, smp_valid_, smp_s_, bp_we_, bp_addr_;
   std::vector<std::array<GroupHandles, 3>> groups_;
   std::vector<WaveGroup> gtkw_groups_;

@@ -703,6 +703,9 @@ void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
   out += "[*]\n";
   out += "[dumpfile] \"" + rel.generic_string() + "\"\n";
   out += "[savefile] \"" + g.generic_string() + "\"\n";
+  // a window that shows the names and the values whole: 1600x900, the hierarchy pane 260 wide,
+  // the signal pane 460 (GTKWave's default, about 875x570, cuts the long names off)
+  out += "[size] 1600 900\n[pos] -1 -1\n[sst_width] 260\n[signals_width] 460\n[sst_expanded] 1\n";
   for (const auto& grp : groups) {
     const std::string name = one_line(grp.name);
     out += "@800200\n-" + name + "\n";
