@@ -71,3 +71,11 @@ target_link_libraries(ppconv_bench PRIVATE ppconv_frontend ppconv_volpack CLI11:
 add_executable(ppconv_bench_arch bench_arch.cpp)
 target_compile_options(ppconv_bench_arch PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_bench_arch PRIVATE ppconv_frontend CLI11::CLI11)
+
+# cmake --install: ppconv, and what it reads beside its prefix (frontend/data_dir.h): the paper's
+# vectors (the tables' verdicts), the committed GTKWave save files, the built-in scenes' TOML.
+include(GNUInstallDirs)
+install(TARGETS ppconv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/vectors DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/waves DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv FILES_MATCHING PATTERN "*.gtkw")
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv FILES_MATCHING PATTERN "*.toml")
