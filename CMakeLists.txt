@@ -28,6 +28,18 @@ find_path(VOLPACK_INCLUDE_DIR volpack.h)
 
 set(PPCONV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+# The fuzz tree (fuzz/README.md): a clang build with libFuzzer, ASan and UBSan,
+#   cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPPCONV_FUZZ=ON
+# everything compiled with the sanitizers; fuzz/'s targets and their CTest label `fuzz`.
+option(PPCONV_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(PPCONV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PPCONV_FUZZ needs clang (-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 enable_testing()
 include(GoogleTest)
 
@@ -52,3 +64,6 @@ add_subdirectory(testbench/levels)
 add_subdirectory(testbench/volpack)
 add_subdirectory(testbench/frontend)
 add_subdirectory(testbench/tests)
+if(PPCONV_FUZZ)
+  add_subdirectory(fuzz)
+endif()

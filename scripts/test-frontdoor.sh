@@ -239,14 +239,25 @@ check "the tlm summary prints the cross-check" grep -qE '^cross-check +bit-exact
 check "the tlm summary says its cycles are estimated" grep -qE '^cycles +[0-9]+ \(estimated' "$T/out.txt"
 
 # ------------------------------------------------------------------ signals, published sets
-# run_bg SECONDS SIGNAL ARGS...: starts ppconv ARGS, sends SIGNAL after SECONDS; sets rc and
+# run_bg SECONDS|PATTERN SIGNAL ARGS...: starts ppconv ARGS, sends SIGNAL after SECONDS (or 1 s
+# after stderr shows PATTERN: the simulation started, on a loaded machine too); sets rc and
 # `stop_s`, the time from the signal to the process's end
 run_bg() {
   local wait_s=$1 sig=$2
   shift 2
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt" &
+  : >"$T/err.txt"  # (not the previous command's stderr)
+  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>>"$T/err.txt" &
   local pid=$!
-  sleep "$wait_s"
+  if [[ $wait_s =~ ^[0-9.]+$ ]]; then
+    sleep "$wait_s"
+  else  # a pattern: wait (up to 120 s, a loaded machine) until stderr shows it, then 1 s more
+    local n=0
+    while ! grep -qE -- "$wait_s" "$T/err.txt" 2>/dev/null && [ $n -lt 1200 ] && kill -0 "$pid" 2>/dev/null; do
+      sleep 0.1
+      n=$((n + 1))
+    done
+    sleep 1
+  fi
   local t0
   t0=$(date +%s%N)
   kill -s "$sig" "$pid"
@@ -259,7 +270,7 @@ mkdir -p "$W"
 printf 'earlier\n' >"$W/final.exr"
 printf 'earlier\n' >"$W/report.json"
 printf 'mine\n' >"$W/notes.txt"
-run_bg 4 INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
+run_bg 'rendering\.\.\.' INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
 check "SIGINT at the cycle level: exit 130" test "$rc" -eq 130
 check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
 check "... says where it stopped" grep -qE 'interrupted by SIGINT at cycle [0-9]+ of at most [0-9]+, slice [0-9]+ of 256' "$T/err.txt"
@@ -299,7 +310,7 @@ the manifest's CRC-32s are the files' | all('%08x' % __import__('zlib').crc32(op
 
 # a long run says so near its start, and shows its progress on stderr (plain lines off a terminal)
 export PPCONV_WARN_AFTER_S=3  # the limit (60 s) lowered, so that a 20 s run shows the warning
-run_bg 6 INT render builtin:sphere256 --level cycle --out "$T/long"
+run_bg ' left$' INT render builtin:sphere256 --level cycle --out "$T/long"
 unset PPCONV_WARN_AFTER_S
 check "a run over the limit warns near its start" grep -qE '^ppconv: cycle: this run will take up to [0-9.]+ (s|min)' "$T/err.txt"
 check "... and shows its progress (done, rate, time left)" grep -qE '^ppconv: cycle: [0-9]+ of at most [0-9]+ cycles \([0-9]+%\), .* cycles/s, .* elapsed, at most .* left$' "$T/err.txt"

@@ -50,13 +50,20 @@ if(GIT_FOUND)
 endif()
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
-add_library(ppconv_frontend STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
-            render.cpp image_io.cpp report_meta.cpp data_dir.cpp table_verdict.cpp
-            ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+# ppconv_scene: what reads the user's files (scenes, reports, volumes through golden, images):
+# no SystemC, so that the fuzz targets (fuzz/) link it alone.
+add_library(ppconv_scene STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
+            image_io.cpp report_meta.cpp data_dir.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+target_include_directories(ppconv_scene PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
+target_compile_options(ppconv_scene PRIVATE ${PPCONV_WARNINGS})
+target_compile_definitions(ppconv_scene PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ppconv_scene PUBLIC ppconv_golden ppconv_support
+                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+
+add_library(ppconv_frontend STATIC render.cpp table_verdict.cpp)
 target_include_directories(ppconv_frontend PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_frontend PRIVATE ${PPCONV_WARNINGS})
-target_compile_definitions(ppconv_frontend PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(ppconv_frontend PUBLIC ppconv_levels ppconv_golden ppconv_support
+target_link_libraries(ppconv_frontend PUBLIC ppconv_scene ppconv_levels ppconv_golden ppconv_support
                       OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
 add_executable(ppconv main.cpp)

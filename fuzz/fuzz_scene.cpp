@@ -1,0 +1,42 @@
+// libFuzzer: a scene. The input is TOML text, then NUL-separated --set overrides. Bad input must
+// be an InputError (nothing else may escape), and a scene that parses must come back unchanged
+// through report.json's resolved scene (JSON) and through its TOML text.
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "frontend/report_meta.h"
+#include "frontend/scene.h"
+#include "golden/error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string all(reinterpret_cast<const char*>(data), size);
+  std::vector<std::string> parts;
+  for (size_t a = 0;;) {
+    const size_t b = all.find('\0', a);
+    parts.push_back(all.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  const std::string text = parts.front();
+  const std::vector<std::string> sets(parts.begin() + 1, parts.end());
+  ppconv::Scene s;
+  try {
+    s = ppconv::parse_scene_toml(text, "fuzz.toml", "/nonexistent", sets);
+  } catch (const ppconv::InputError&) {
+    return 0;
+  }
+  const nlohmann::json j = ppconv::scene_to_json(s);
+  try {
+    if (ppconv::scene_to_json(ppconv::parse_scene_json(nlohmann::json::parse(j.dump()), "r.json", "/nonexistent")) != j)
+      std::abort();  // the report's resolved scene would not rerun this scene
+    if (ppconv::scene_to_json(ppconv::parse_scene_toml(ppconv::scene_to_toml(s), "r.toml", "/nonexistent")) != j)
+      std::abort();  // scenes --show --resolved would not give this scene back
+  } catch (const ppconv::InputError&) {
+    std::abort();  // a scene that parsed must parse again
+  }
+  return 0;
+}
