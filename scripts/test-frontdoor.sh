@@ -291,6 +291,12 @@ check "... says so on stderr" grep -qF "interrupted by SIGTERM" "$T/err.txt"
 check "... leaves only the earlier output" test "$(ls -A "$G" | tr '\n' ' ')" = "final.png "
 check "... untouched" test "$(cat "$G/final.png")" = earlier
 
+run_bg 2 INT table 3
+check "SIGINT during table 3 (its simulations in child processes): exit 130" test "$rc" -eq 130
+check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1200
+sleep 0.3
+check "... no simulation left running" test -z "$(pgrep -f "$PPCONV table 3")"
+
 # stale temporaries of an ended process are removed, a user's files kept
 S="$T/stale"
 mkdir -p "$S"

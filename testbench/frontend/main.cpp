@@ -409,7 +409,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const ppconv::Interrupted& e) {
     ppconv::remove_temporaries();
-    std::fprintf(stderr, "ppconv: interrupted by %s at %s; no image or report written\n",
+    std::fprintf(stderr, "ppconv: interrupted by %s at %s; no output written\n",
                  e.signal() == SIGINT ? "SIGINT" : "SIGTERM", e.what());
     return 128 + e.signal();
   } catch (const std::exception& e) {

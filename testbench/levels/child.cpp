@@ -18,6 +18,8 @@ using nlohmann::json;
 
 json in_child(const std::function<json()>& f) {
   if (std::getenv("PPCONV_NO_FORK")) return f();  // debugging: one simulation, in this process
+  // an interrupted run starts no further simulation
+  if (interrupted()) throw Interrupted(interrupt_signal(), "the start of a simulation in a child process");
   std::fflush(stdout);
   std::fflush(stderr);
   int fds[2];
@@ -30,6 +32,7 @@ json in_child(const std::function<json()>& f) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    interrupt_reset_in_child();
     if (getppid() == 1) _exit(3);  // the parent ended before prctl
     close(fds[0]);
     int rc = 0;
@@ -60,7 +63,8 @@ json in_child(const std::function<json()>& f) {
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (text.empty() && interrupted()) throw Interrupted(interrupt_signal(), "a simulation in a child process (pid " + std::to_string(pid) + ")");
+  if (interrupted())
+    throw Interrupted(interrupt_signal(), "a simulation in a child process (pid " + std::to_string(pid) + ", ended)");
   if (text.empty()) throw std::runtime_error("simulation child process failed");
   json j = json::parse(text);
   if (j.is_object() && j.contains("error")) throw std::runtime_error(j["error"].get<std::string>());

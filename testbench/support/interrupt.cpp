@@ -82,6 +82,11 @@ void install_interrupt_handling(double grace_s) {
 
 int interrupt_signal() { return g_signal; }
 void acknowledge_interrupt() { g_ack = true; }
+void interrupt_reset_in_child() {
+  g_signal = 0;
+  g_count = 0;
+  g_ack = false;
+}
 
 CriticalSection::CriticalSection() { ++g_critical; }
 CriticalSection::~CriticalSection() { --g_critical; }

@@ -17,6 +17,8 @@ void install_interrupt_handling(double grace_s = 0.8);
 int interrupt_signal();  // 0, SIGINT or SIGTERM
 inline bool interrupted() { return interrupt_signal() != 0; }
 int interrupt_exit_status();  // 128 + the signal (130, 143)
+// In a forked child: forget a signal the parent had received (the child starts clean).
+void interrupt_reset_in_child();
 
 // What the run is doing (printed by the watchdog if it has to stop the run itself).
 void set_phase(const std::string& what);
