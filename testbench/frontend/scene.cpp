@@ -113,6 +113,7 @@ void read_transfer(const Reader& r, TransferFunction* tf) {
       if (!p || p->size() != 2) r.fail("transfer.opacity", "each entry must be [scalar, alpha]");
       const double s = as_number((*p)[0], &ok1), al = as_number((*p)[1], &ok2);
       if (!ok1 || !ok2) r.fail("transfer.opacity", "entries must be finite numbers");
+      if (s < 0 || s > 65535) r.fail("transfer.opacity", "scalars are voxel values, in 0..65535");
       if (al < 0 || al > 1) r.fail("transfer.opacity", "alpha must be in [0, 1]");
       if (!tf->opacity.empty() && s <= tf->opacity.back().first) r.fail("transfer.opacity", "scalars must ascend");
       tf->opacity.emplace_back(s, al);
@@ -129,6 +130,7 @@ void read_transfer(const Reader& r, TransferFunction* tf) {
       bool ok = false;
       const double s = as_number((*p)[0], &ok);
       if (!ok) r.fail("transfer.color", "entries must be finite numbers");
+      if (s < 0 || s > 65535) r.fail("transfer.color", "scalars are voxel values, in 0..65535");
       std::array<double, 3> c{};
       for (int i = 0; i < 3; ++i) {
         c[i] = as_number((*(*p)[1].as_array())[i], &ok);

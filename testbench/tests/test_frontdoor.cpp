@@ -210,7 +210,10 @@ INSTANTIATE_TEST_SUITE_P(
                       OutOfRange{"MemoryCycleFractionOfAPicosecond", "hardware.memory_cycle_ns=8.0005", "hardware.memory_cycle_ns"},
                       OutOfRange{"MemoryCycleHuge", "hardware.memory_cycle_ns=1e300", "hardware.memory_cycle_ns"},
                       OutOfRange{"VTooLarge", "hardware.V=4096", "hardware.V"},
-                      OutOfRange{"PeriodHuge", "volume.period=100000", "volume.period"}),
+                      OutOfRange{"PeriodHuge", "volume.period=100000", "volume.period"},
+                      OutOfRange{"OpacityScalarHuge", "transfer.opacity=[[0, 0.0], [1e300, 1.0]]", "transfer.opacity"},
+                      OutOfRange{"OpacityScalarNegative", "transfer.opacity=[[-5, 0.0], [255, 1.0]]", "transfer.opacity"},
+                      OutOfRange{"ColorScalarHuge", "transfer.color=[[0, [1, 1, 1]], [70000, [1, 0, 0]]]", "transfer.color"}),
     [](const ::testing::TestParamInfo<OutOfRange>& i) { return std::string(i.param.name); });
 
 TEST(HostileInput, PerspectiveFarAwayButInRangeRenders) {
