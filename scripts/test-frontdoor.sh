@@ -177,7 +177,8 @@ expect_bad "--waves without a level that has waves" "$T/o-wlevel" --waves golden
   render base.toml --waves "$T/o-wlevel/w.fst" --out "$T/o-wlevel"
 expect_bad "table 1 --V 8 --Np 4 (options Table 1 does not use)" "" "table 1" --V -- table 1 --V 8 --Np 4
 expect_bad "table 2 --memory-cycle-ns" "" "table 2" --memory-cycle-ns -- table 2 --memory-cycle-ns 4
-expect_bad "table 3 --level rtl" "" "table 3" --level -- table 3 --level rtl
+expect_bad "table 2 --level rtl" "" "table 2" --level -- table 2 --level rtl
+expect_bad "table 4 --level cycle" "" "table 4" --level -- table 4 --level cycle
 expect_bad "table 4 --fault" "" "table 4" --fault -- table 4 --fault folding+1
 expect_bad "table 4 --memory-cycle-ns 0" "" --memory-cycle-ns -- table 4 --memory-cycle-ns 0
 check "... names the option once" test "$(grep -o -- '--memory-cycle-ns' "$T/err.txt" | wc -l)" -eq 1
@@ -291,7 +292,7 @@ check "... says so on stderr" grep -qF "interrupted by SIGTERM" "$T/err.txt"
 check "... leaves only the earlier output" test "$(ls -A "$G" | tr '\n' ' ')" = "final.png "
 check "... untouched" test "$(cat "$G/final.png")" = earlier
 
-run_bg 2 INT table 3
+run_bg 1 INT table 3
 check "SIGINT during table 3 (its simulations in child processes): exit 130" test "$rc" -eq 130
 check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1200
 sleep 0.3
@@ -321,8 +322,9 @@ unset PPCONV_WARN_AFTER_S
 check "a run over the limit warns near its start" grep -qE '^ppconv: cycle: this run will take up to [0-9.]+ (s|min)' "$T/err.txt"
 check "... and shows its progress (done, rate, time left)" grep -qE '^ppconv: cycle: [0-9]+ of at most [0-9]+ cycles \([0-9]+%\), .* cycles/s, .* elapsed, at most .* left$' "$T/err.txt"
 check "... and stops on SIGINT (exit 130)" test "$rc" -eq 130
-PPCONV_WARN_AFTER_S=3 run_bg 6 INT render builtin:sphere256 --level cycle --out "$T/long" --quiet
+PPCONV_WARN_AFTER_S=3 run_bg 3 INT render builtin:sphere256 --level cycle --out "$T/long" --quiet
 check "--quiet silences the warning and the progress" test -z "$(grep -v 'interrupted by SIGINT' "$T/err.txt")"
+check "... (the run was interrupted: exit 130)" test "$rc" -eq 130
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   std::string table_fault;
   table->add_option("--fault", table_fault, "Table 3: measure with a fault of the catalogue injected");
   std::string table_level = "cycle";
-  table->add_option("--level", table_level, "Table 1: cycle (the SystemC core) or rtl (the Verilog core's registers)")
+  table->add_option("--level", table_level, "Tables 1 and 3: cycle (the SystemC core) or rtl (the Verilog core's registers)")
       ->capture_default_str();
 
   try {
@@ -360,8 +360,9 @@ int main(int argc, char** argv) {
                                  "only Table 3 measures one configuration (--V and --Np)");
       if (given("--memory-cycle-ns") && table_n != 4)
         throw ppconv::InputError(tname, "--memory-cycle-ns", "only Table 4 depends on the memory cycle T_m");
-      if (given("--level") && table_n != 1)
-        throw ppconv::InputError(tname, "--level", "only Table 1 has a choice of level (Tables 2-4 run at the cycle level)");
+      if (given("--level") && table_n != 1 && table_n != 3)
+        throw ppconv::InputError(tname, "--level",
+                                 "only Tables 1 and 3 have a choice of level (Tables 2 and 4 run at the cycle level)");
       if (!table_fault.empty() && table_n != 3)
         throw ppconv::InputError(tname, "--fault", "only Table 3 measures a faulted design");
       if ((tV > 0) != (tNp > 0) || (given("--V") && tV < 1) || (given("--Np") && tNp < 1))
@@ -378,7 +379,7 @@ int main(int argc, char** argv) {
         throw ppconv::InputError(table_level, "--level", "the tables run at the cycle or the rtl level");
       nlohmann::json t = table_n == 1   ? ppconv::table1(table_level == "rtl")
                          : table_n == 2 ? ppconv::table2()
-                         : table_n == 3 ? ppconv::table3(tV, tNp, tf)
+                         : table_n == 3 ? ppconv::table3(tV, tNp, tf, table_level == "rtl")
                                         : ppconv::table4(tm);
       // the verdict: the simulated table against the paper's (exit 1 on a mismatch)
       const nlohmann::json verdict = ppconv::table_verdict(table_n, t, tm);
