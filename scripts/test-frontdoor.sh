@@ -287,14 +287,14 @@ mkdir -p "$G"
 printf 'earlier\n' >"$G/final.png"
 run_bg 2 TERM render builtin:sphere256 --level raycast --set render.raycast_supersample=4 --threads 1 --out "$G"
 check "SIGTERM at the ray caster: exit 143" test "$rc" -eq 143
-check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1200
+check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
 check "... says so on stderr" grep -qF "interrupted by SIGTERM" "$T/err.txt"
 check "... leaves only the earlier output" test "$(ls -A "$G" | tr '\n' ' ')" = "final.png "
 check "... untouched" test "$(cat "$G/final.png")" = earlier
 
 run_bg 1 INT table 3
 check "SIGINT during table 3 (its simulations in child processes): exit 130" test "$rc" -eq 130
-check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1200
+check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
 sleep 0.3
 check "... no simulation left running" test -z "$(pgrep -f "$PPCONV table 3")"
 

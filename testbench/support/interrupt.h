@@ -13,7 +13,7 @@
 
 namespace ppconv {
 
-void install_interrupt_handling(double grace_s = 0.8);
+void install_interrupt_handling(double grace_s = 0.5);
 int interrupt_signal();  // 0, SIGINT or SIGTERM
 inline bool interrupted() { return interrupt_signal() != 0; }
 int interrupt_exit_status();  // 128 + the signal (130, 143)
