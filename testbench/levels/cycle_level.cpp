@@ -274,6 +274,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       else if (dt > 0.1 && chunk > 64) chunk /= 2;
       progress.update(uint64_t(std::min(done, bound)));
       if (interrupted()) {
+        acknowledge_interrupt();  // stopping by itself: the watchdog waits (the waves may take a while)
         progress.finish();
         std::string where = "cycle " + std::to_string(done) + " of at most " + std::to_string(bound);
         if (frames.size() > 1) where += ", frame " + std::to_string(host.frame_index());
