@@ -40,6 +40,9 @@ class WaveProbe : public sc_core::sc_module {
   // Closes the dump and writes the GTKWave save file beside it (groups per pipeline and
   // stage); returns the .gtkw path.
   std::string finish();
+  // An InputError (exit 2) for a --waves-scope prefix that matches none of this core's signals;
+  // the dump is discarded first (no file is left).
+  void check_scopes();
   uint64_t signals() const { return w_->signals(); }
   SideBandDecoder sideband;  // the running frame's (set by the runner at frame start)
 
@@ -52,7 +55,7 @@ class WaveProbe : public sc_core::sc_module {
   hw::System& sys_;
   uint64_t first_ = 0;
   std::unique_ptr<WaveWriter> w_;
-  int clk_, start_, done_, ag_cycle_, ag_slice_, ag_row_, ag_g_;
+  int cycle_sig_, clk_, start_, done_, ag_cycle_, ag_slice_, ag_row_, ag_g_;
   std::vector<int> bank_req_, bank_data_, smp_valid_, smp_s_, bp_we_, bp_addr_;
   std::vector<std::array<GroupHandles, 3>> groups_;
   std::vector<WaveGroup> gtkw_groups_;

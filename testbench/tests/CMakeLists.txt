@@ -75,3 +75,10 @@ set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETU
 # ppconv bench (the speed-for-accuracy trade): its rows' columns and deterministic values, its bad input.
 add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
+
+# The front door (issue 12): reports that rerun their run, the run's metadata, hostile inputs.
+ppconv_test(ppconv_frontdoor_tests scene 600 test_frontdoor.cpp)
+add_test(NAME cli_frontdoor COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-frontdoor.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_frontdoor PROPERTIES TIMEOUT 600 LABELS cli)
+add_test(NAME cli_install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(cli_install PROPERTIES TIMEOUT 300 LABELS cli)
