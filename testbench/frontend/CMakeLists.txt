@@ -32,17 +32,43 @@ extern const size_t kSceneCount = sizeof(kScenes) / sizeof(kScenes[0]);
 ")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp @ONLY)
 
-add_library(ppconv_frontend STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
-            render.cpp image_io.cpp)
+# ppconv --version: the project's version and the commit the build was configured from ("-dirty"
+# when the tree had uncommitted changes then; re-run cmake to refresh it).
+set(PPCONV_GIT_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
+                  OUTPUT_VARIABLE _commit RESULT_VARIABLE _rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(_rc EQUAL 0)
+    set(PPCONV_GIT_COMMIT ${_commit})
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} status --porcelain --untracked-files=no
+                    OUTPUT_VARIABLE _dirty RESULT_VARIABLE _rc2 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(_rc2 EQUAL 0 AND NOT _dirty STREQUAL "")
+      string(APPEND PPCONV_GIT_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+# ppconv_scene: what reads the user's files (scenes, reports, volumes through golden, images):
+# no SystemC, so that the fuzz targets (fuzz/) link it alone.
+add_library(ppconv_scene STATIC scene.cpp builtins.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes_data.cpp
+            image_io.cpp report_meta.cpp data_dir.cpp ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+target_include_directories(ppconv_scene PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
+target_compile_options(ppconv_scene PRIVATE ${PPCONV_WARNINGS})
+target_compile_definitions(ppconv_scene PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ppconv_scene PUBLIC ppconv_golden ppconv_support
+                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+
+add_library(ppconv_frontend STATIC render.cpp table_verdict.cpp estimate.cpp bench.cpp)
 target_include_directories(ppconv_frontend PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_frontend PRIVATE ${PPCONV_WARNINGS})
-target_compile_definitions(ppconv_frontend PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(ppconv_frontend PUBLIC ppconv_levels ppconv_golden ppconv_support
-                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+target_link_libraries(ppconv_frontend PUBLIC ppconv_scene ppconv_levels ppconv_golden ppconv_support
+                      OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP CLI11::CLI11)
 
 add_executable(ppconv main.cpp)
 target_compile_options(ppconv PRIVATE ${PPCONV_WARNINGS})
-target_link_libraries(ppconv PRIVATE ppconv_frontend CLI11::CLI11)
+target_link_libraries(ppconv PRIVATE ppconv_frontend ppconv_regress CLI11::CLI11)
 
 # Benchmarks measure speed; they are not tests (README "Performance").
 add_executable(ppconv_bench bench_golden.cpp)
@@ -52,3 +78,11 @@ target_link_libraries(ppconv_bench PRIVATE ppconv_frontend ppconv_volpack CLI11:
 add_executable(ppconv_bench_arch bench_arch.cpp)
 target_compile_options(ppconv_bench_arch PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_bench_arch PRIVATE ppconv_frontend CLI11::CLI11)
+
+# cmake --install: ppconv, and what it reads beside its prefix (frontend/data_dir.h): the paper's
+# vectors (the tables' verdicts), the committed GTKWave save files, the built-in scenes' TOML.
+include(GNUInstallDirs)
+install(TARGETS ppconv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/vectors DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/waves DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv FILES_MATCHING PATTERN "*.gtkw")
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/ppconv FILES_MATCHING PATTERN "*.toml")

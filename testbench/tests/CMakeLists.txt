@@ -10,6 +10,9 @@
 #   rtl     the Verilog core: verilated (lock-step, cross-check, faults, vectors), linted, under Icarus
 #   rtl-slow  the Verilog core's further configurations (cmake -DPPCONV_RTL_SLOW=ON); not in the
 #           default build; scripts/test.sh -L rtl-slow
+#   regress ppconv regress: the small matrix (regress/small.toml), its failures, shards and bad input
+#   slurm   ppconv regress --slurm on a one-node Slurm cluster it starts (skipped unless root with
+#           slurm-wlm and munge installed)
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -20,7 +23,8 @@ function(ppconv_test name label timeout)
 endfunction()
 
 ppconv_test(ppconv_golden_tests golden 600
-  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp)
+  test_kernel.cpp test_view.cpp test_volume.cpp test_shearwarp.cpp test_fixed.cpp test_volpack.cpp test_pinned.cpp
+  test_skip.cpp)
 target_link_libraries(ppconv_golden_tests PRIVATE ppconv_volpack)
 ppconv_test(ppconv_vector_tests golden 600 test_vectors.cpp)
 ppconv_test(ppconv_scene_tests scene 600
@@ -53,3 +57,28 @@ set_tests_properties(rtl_icarus_vectors PROPERTIES TIMEOUT 600 LABELS rtl)
 # Command-line behaviour (bad input, outputs) is tested on the real binary.
 add_test(NAME cli_bad_input COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-cli.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 600 LABELS cli)
+
+ppconv_test(ppconv_regress_tests regress 600 test_regress.cpp)
+target_link_libraries(ppconv_regress_tests PRIVATE ppconv_regress)
+
+# ppconv regress (testbench/regress): the project's small co-simulation matrix, in the default suite
+# (its JUnit file is left in build/regress/small/junit.xml); the command's failures, shards and
+# bad input; and the same matrix as a Slurm job array on a cluster the test starts and stops.
+add_test(NAME regress_small COMMAND $<TARGET_FILE:ppconv> regress ${PROJECT_SOURCE_DIR}/regress/small.toml
+         --out ${PROJECT_BINARY_DIR}/regress/small --fresh --jobs 2 --quiet)
+set_tests_properties(regress_small PROPERTIES TIMEOUT 600 LABELS regress)
+add_test(NAME regress_cli COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-regress.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(regress_cli PROPERTIES TIMEOUT 600 LABELS regress)
+add_test(NAME regress_slurm COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
+
+# ppconv bench (the speed-for-accuracy trade): its rows' columns and deterministic values, its bad input.
+add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
+
+# The front door (issue 12): reports that rerun their run, the run's metadata, hostile inputs.
+ppconv_test(ppconv_frontdoor_tests scene 600 test_frontdoor.cpp)
+add_test(NAME cli_frontdoor COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-frontdoor.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_frontdoor PROPERTIES TIMEOUT 600 LABELS cli)
+add_test(NAME cli_install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(cli_install PROPERTIES TIMEOUT 300 LABELS cli)
