@@ -148,6 +148,8 @@ run render "$T/f1/report.json" --out "$T/f2" --quiet
 check "its rerun injects the same fault and fails again (exit 1)" test "$rc" -eq 1
 
 printf '{"level": "golden-float"}\n' >old.json
+# a run whose memory estimate exceeds what the machine has free is refused up front, with the estimate
+PPCONV_MEMORY_LIMIT_BYTES=1000000 expect_bad "more memory than available" "$T/o-mem" builtin:demo memory MiB -- render builtin:demo --out "$T/o-mem"
 expect_bad "a report without a schema" "$T/o-old" old.json schema_version -- render old.json --out "$T/o-old"
 printf '{oops\n' >broken.json
 expect_bad "a report that is not JSON" "$T/o-broken" broken.json report -- render broken.json --out "$T/o-broken"

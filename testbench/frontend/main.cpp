@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <iostream>
@@ -26,6 +27,35 @@
 
 namespace {
 
+// The memory this process may still take: the lower of /proc/meminfo's MemAvailable and the
+// cgroup's (v2) limit less its usage (and PPCONV_MEMORY_LIMIT_BYTES, for the tests); 0 when none
+// is known.
+uint64_t available_memory_bytes() {
+  uint64_t best = 0;
+  auto take = [&best](uint64_t v) { best = best ? std::min(best, v) : v; };
+  if (std::FILE* f = std::fopen("/proc/meminfo", "r")) {
+    char line[256];
+    unsigned long long kb = 0;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) take(uint64_t(kb) * 1024);
+    std::fclose(f);
+  }
+  auto read_u64 = [](const char* path, uint64_t* v) {
+    std::FILE* f = std::fopen(path, "r");
+    if (!f) return false;
+    unsigned long long x = 0;
+    const bool ok = std::fscanf(f, "%llu", &x) == 1;  // "max" reads as no number: no limit
+    std::fclose(f);
+    *v = x;
+    return ok;
+  };
+  if (const char* t = std::getenv("PPCONV_MEMORY_LIMIT_BYTES")) take(std::strtoull(t, nullptr, 10));  // (the tests)
+  uint64_t limit = 0, used = 0;
+  if (read_u64("/sys/fs/cgroup/memory.max", &limit) && read_u64("/sys/fs/cgroup/memory.current", &used) && limit > used)
+    take(limit - used);
+  return best;
+}
+
 int cmd_render(const ppconv::Scene& scene, std::string level, const std::string& out, nlohmann::json meta, int threads,
                bool quiet, const ppconv::CycleOptions& copt) {
   using namespace ppconv;
@@ -44,6 +74,21 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
   // Progress goes to stderr only once the input is known good: a bad input stays one line.
   set_phase("the preparation of " + scene.file + " (loading the volume, the view)");
   const Prepared p = prepare(scene);
+  // the run's cost before it starts (the regression's estimate): refused when its memory exceeds
+  // what this machine has free; said when it will take over a minute
+  {
+    const ppconv::Estimate e = ppconv::estimate_run(p, level);
+    const uint64_t free_bytes = available_memory_bytes();
+    if (free_bytes && e.memory_bytes > free_bytes)
+      throw ppconv::InputError(scene.file, "memory",
+                               "the run's estimated peak memory, " + std::to_string(e.memory_bytes >> 20) +
+                                   " MiB, exceeds the " + std::to_string(free_bytes >> 20) +
+                                   " MiB available (MemAvailable or the cgroup's limit); reduce volume.size or "
+                                   "view.image, or choose a faster level (ppconv render SCENE --estimate)");
+    if (!quiet && e.time_s > 60)
+      std::fprintf(stderr, "ppconv: this run is estimated to take %.0f s (ppconv render SCENE --estimate; --quiet hides this)\n",
+                   e.time_s);
+  }
   const auto announce = [&p, level, quiet] {
     if (!quiet)
       std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),

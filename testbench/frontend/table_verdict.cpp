@@ -15,11 +15,13 @@ namespace {
 json verdict(const std::string& against, size_t compared, const std::vector<std::string>& mismatches) {
   json m = json::array();
   for (size_t i = 0; i < mismatches.size() && i < 10; ++i) m.push_back(mismatches[i]);
-  return {{"result", mismatches.empty() ? "match" : "mismatch"},
-          {"against", against},
-          {"compared", compared},
-          {"mismatch_count", mismatches.size()},
-          {"mismatches", m}};
+  json v = {{"result", !mismatches.empty() ? "mismatch" : compared ? "match" : "not compared"},
+            {"against", against},
+            {"compared", compared},
+            {"mismatch_count", mismatches.size()},
+            {"mismatches", m}};
+  if (!compared) v["reason"] = "no row was measured (rtl: no built configuration serves them)";
+  return v;
 }
 
 json read_expected(const std::string& table, std::string* where) {
@@ -55,6 +57,7 @@ json table_verdict(int n, const json& rows, double memory_cycle_ns) {
   if (n == 3) {
     size_t compared = 0;
     for (const auto& r : rows) {
+      if (r.contains("not_measured")) continue;  // (rtl: a row no built configuration serves)
       const std::string at = "V " + r["V"].dump() + " N_p " + r["Np"].dump();
       for (const char* k : {"j_delay", "k_delay", "left_folding_delay", "folding_delay"}) {
         ++compared;

@@ -271,6 +271,13 @@ TEST(TableVerdict, Table3IsJudgedOnThePapersFormulas) {
   EXPECT_EQ(table_verdict(3, nlohmann::json::array({row}), 8.0)["result"], "match");
   row["k_delay"] = 65;
   EXPECT_EQ(table_verdict(3, nlohmann::json::array({row}), 8.0)["result"], "mismatch");
+  // at the rtl level a row no built configuration serves is not measured: not judged either
+  const nlohmann::json unserved = {{"V", 256}, {"Np", 16}, {"level", "rtl"}, {"not_measured", "no configuration"}};
+  row["k_delay"] = 64;
+  const nlohmann::json v = table_verdict(3, nlohmann::json::array({row, unserved}), 8.0);
+  EXPECT_EQ(v["result"], "match");
+  EXPECT_EQ(v["compared"], 4);
+  EXPECT_EQ(table_verdict(3, nlohmann::json::array({unserved}), 8.0)["result"], "not compared");
 }
 
 TEST(DataDir, FindsTheVectorsAndHonoursPpconvDataDir) {
