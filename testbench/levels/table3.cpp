@@ -16,6 +16,7 @@
 #include "levels/rtl_select.h"
 #include "modules/rtl/rtl_configs.h"
 #include "modules/system.h"
+#include "support/progress.h"
 
 namespace ppconv {
 
@@ -292,9 +293,13 @@ json table3(int V, int Np, hw::Fault fault, bool rtl) {
     rows.push_back(row(V, Np));
     return rows;
   }
+  Progress progress("table 3", "rows", 27, true);  // (on stderr, past two seconds)
   for (int v : {4, 8, 16, 32, 64, 256})
     for (int np : {1, 2, 4, 8, 16})
-      if (np <= v) rows.push_back(row(v, np));
+      if (np <= v) {
+        rows.push_back(row(v, np));
+        progress.update(rows.size());
+      }
   return rows;
 }
 

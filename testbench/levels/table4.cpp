@@ -14,15 +14,26 @@
 #include "levels/table_support.h"
 #include "levels/tlm_level.h"
 #include "modules/system.h"
+#include "support/progress.h"
 
 namespace ppconv {
 
 using namespace hw;
 using nlohmann::json;
 
+// Table 4's frames, each simulated in a child process (on stderr: how many so far, past two seconds)
+static Progress* table4_progress = nullptr;
+static uint64_t table4_frames = 0;
+static void table4_frame_done() {
+  if (table4_progress) table4_progress->update(++table4_frames);
+}
+
 // The whole frame of a V^3 cube at N_p with lagrange2, as the tlm level times it (timing only: its
 // estimate is the cycle level's count, tested): register writes, frame_start, preamble, reads, drain.
 long whole_frame_cycles(int V, int Np, double tm_ns) {
+  struct Done {
+    ~Done() { table4_frame_done(); }
+  } done;
   const json j = in_child([=] {
     const Prepared p = arch_scene(V, Np, KernelKind::lagrange2, tm_ns, false);
     TlmOptions o;
@@ -36,6 +47,12 @@ long whole_frame_cycles(int V, int Np, double tm_ns) {
 
 json table4(double tm_ns, bool whole_frame) {
   // Measure one frame per N_p: the read period (first read to last read) and the whole frame.
+  Progress progress("table 4", "frames simulated", 0, true);
+  table4_progress = &progress;
+  table4_frames = 0;
+  struct Detach {
+    ~Detach() { table4_progress = nullptr; }
+  } detach;
   json measured = json::array();
   for (int np : {2, 4, 8, 16, 32, 64}) {
     const int V = std::max(16, 2 * np);
@@ -65,6 +82,7 @@ json table4(double tm_ns, bool whole_frame) {
       return json{{"V", V}, {"Np", np}, {"read_period_cycles", last - first + 1}, {"reads", reads},
                   {"frame_cycles", frame}};
     }));
+    table4_frame_done();
   }
   json rows = json::array();
   for (const auto& m : measured) {
