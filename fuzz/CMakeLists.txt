@@ -2,12 +2,26 @@
 # overrides and the report's JSON scene, raw and .den volumes, OpenEXR images for `compare`.
 # Each has a seed corpus in fuzz/corpus/ and a bounded CTest run (label fuzz, about 30 s each).
 set(PPCONV_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs in the CTest label fuzz")
+# the EXR seed is written by the project's own EXR writer at build time (no image kept in git)
+add_executable(ppconv_fuzz_exr_seed exr_seed.cpp)
+target_link_libraries(ppconv_fuzz_exr_seed PRIVATE ppconv_scene)
+set(_exr_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/exr)
+add_custom_command(OUTPUT ${_exr_corpus}/8x6.exr
+                   COMMAND ${CMAKE_COMMAND} -E make_directory ${_exr_corpus}
+                   COMMAND ppconv_fuzz_exr_seed ${_exr_corpus}
+                   DEPENDS ppconv_fuzz_exr_seed)
+add_custom_target(ppconv_fuzz_exr_corpus DEPENDS ${_exr_corpus}/8x6.exr)
 foreach(t scene volume exr)
   add_executable(ppconv_fuzz_${t} fuzz_${t}.cpp)
   target_link_libraries(ppconv_fuzz_${t} PRIVATE ppconv_scene)
   target_link_options(ppconv_fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  if(t STREQUAL "exr")
+    set(_corpus ${_exr_corpus})
+    add_dependencies(ppconv_fuzz_exr ppconv_fuzz_exr_corpus)
+  endif()
   add_test(NAME fuzz_${t}
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz-run.sh $<TARGET_FILE:ppconv_fuzz_${t}>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t} ${PPCONV_FUZZ_SECONDS})
+                   ${_corpus} ${PPCONV_FUZZ_SECONDS})
   set_tests_properties(fuzz_${t} PROPERTIES TIMEOUT 600 LABELS fuzz)
 endforeach()
