@@ -35,19 +35,7 @@ constexpr double kVolumeCopies = 6;             // the golden renderers' working
 constexpr double kElementBytes = 24;            // a delay line's element (the cycle level's struct)
 
 long frame_cycles(const Prepared& p, const hw::CoreParams& params) {
-  FrameSpec fs;
-  fs.core = &params;
-  fs.layout = p.cfg.layout;
-  fs.fz = &p.fz;
-  fs.kernel = p.cfg.kernel;
-  fs.transfer = &p.transfer;
-  fs.border = p.cfg.border;
-  FrameProgram prog;
-  try {
-    prog = program_frame(fs);
-  } catch (const DriverError& e) {
-    throw InputError(p.source, e.field(), e.what());
-  }
+  const FrameProgram prog = program_scene(p, params);
   hw::RegisterFile regs(params);
   for (const auto& [addr, value] : prog.writes) regs.write(addr, value);
   // the register writes (one a cycle), the cycle that raises frame_start_i, the stream

@@ -1,4 +1,5 @@
 #include "levels/config.h"
+#include "levels/job.h"
 
 #include <algorithm>
 
@@ -52,6 +53,22 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   c.fmt = c.core.fmt;
   c.memory_cycle_ns = memory_cycle_ns;
   return c;
+}
+
+FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault) {
+  FrameSpec fs;
+  fs.core = &params;
+  fs.layout = p.cfg.layout;
+  fs.fz = &p.fz;
+  fs.kernel = p.cfg.kernel;
+  fs.transfer = &p.transfer;
+  fs.border = p.cfg.border;
+  fs.fault = fault;
+  try {
+    return program_frame(fs);
+  } catch (const DriverError& e) {
+    throw InputError(p.source, e.field(), e.what());
+  }
 }
 
 }  // namespace ppconv

@@ -88,22 +88,6 @@ nlohmann::json resources(const System& sys) {
           {"weight_table_words", P.weight_table_words}};
 }
 
-FrameProgram program(const Prepared& p, const CoreParams& params, Fault fault) {
-  FrameSpec fs;
-  fs.core = &params;
-  fs.layout = p.cfg.layout;
-  fs.fz = &p.fz;
-  fs.kernel = p.cfg.kernel;
-  fs.transfer = &p.transfer;
-  fs.border = p.cfg.border;
-  fs.fault = fault;
-  try {
-    return program_frame(fs);
-  } catch (const DriverError& e) {
-    throw InputError(p.source, e.field(), e.what());
-  }
-}
-
 }  // namespace
 
 CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const CycleOptions& opt) {
@@ -148,7 +132,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   long bound = 2;
   for (const Prepared* p : frames) {
     Host::Frame f;
-    f.program = program(*p, params, opt.fault);
+    f.program = program_scene(*p, params, opt.fault);
     f.base_w = p->fz.base_w;
     f.base_h = p->fz.base_h;
     // a frame ends within its writes, preamble, reads and the pipeline's longest drain

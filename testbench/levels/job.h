@@ -23,4 +23,8 @@ struct Prepared {
   Config cfg;
 };
 
+// The frame's register writes for a core built with `params` (the host's driver), with a fault of
+// the catalogue; a driver refusal is an InputError naming the scene and its field.
+FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault = hw::FAULT_NONE);
+
 }  // namespace ppconv

@@ -74,20 +74,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
       throw InputError(f.name, "--fault", "the fault hits a block the tlm level does not have (the cycle level has it)");
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   const CoreParams& params = p.cfg.core;
-  FrameSpec fs;
-  fs.core = &params;
-  fs.layout = p.cfg.layout;
-  fs.fz = &p.fz;
-  fs.kernel = p.cfg.kernel;
-  fs.transfer = &p.transfer;
-  fs.border = p.cfg.border;
-  fs.fault = opt.fault;
-  FrameProgram prog;
-  try {
-    prog = program_frame(fs);
-  } catch (const DriverError& e) {
-    throw InputError(p.source, e.field(), e.what());
-  }
+  const FrameProgram prog = program_scene(p, params, opt.fault);
   const sc_core::sc_time tm(p.cfg.memory_cycle_ns, sc_core::SC_NS);
   const size_t bank_words = size_t(p.cfg.layout.bank_words());
   TlmTopOptions to;
