@@ -238,13 +238,7 @@ json measure_delays(std::array<int, 3> dims, int Np, Fault fault = FAULT_NONE, b
   o.max_cycles = 0;  // set below, once the frame's length is known
   {
     // the run: the preamble, two slices and a few rows past the first read are enough
-    FrameSpec fs;
-    fs.core = &p.cfg.core;
-    fs.layout = p.cfg.layout;
-    fs.fz = &p.fz;
-    fs.kernel = p.cfg.kernel;
-    fs.transfer = &p.transfer;
-    const FrameProgram prog = program_frame(fs);
+    const FrameProgram prog = program_scene(p, p.cfg.core);
     o.max_cycles = long(prog.writes.size()) + 4 + prog.get(PREAMBLE) + 2 * prog.get(SLICE_CYCLES) +
                    4 * prog.get(ROW_CYCLES) + 200;
   }
