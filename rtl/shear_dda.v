@@ -232,7 +232,9 @@ module shear_dda #(
       jnext_n = nxt;
     end
     jres = resolve(tj_n, dj_n, aj_n, c_round);
-    ej = jres[DDA_W+1] && sj_n >= (start_i ? slot_lo_i[31:0] : slot_lo_q) && sj_n <= c_hi_j
+    // (c_slot_lo, not the port: a conditional with one unsigned operand compares unsigned, and the
+    // border slots make SLOT_LO negative)
+    ej = jres[DDA_W+1] && sj_n >= c_slot_lo && sj_n <= c_hi_j
          && $signed(jres[DDA_W:0]) >= 0 && $signed(jres[DDA_W:0]) < c_base_h;
   end
 

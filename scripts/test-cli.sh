@@ -142,6 +142,7 @@ size = [8, 8, 8]
 [hardware]
 pipelines = 4
 V = 10
+border_slots = false
 EOF
 
 cat >vsmall.toml <<'EOF'
@@ -290,7 +291,8 @@ json_checks "$F/report.json" "report.json parses as an object | isinstance(j, di
 $keys
 report.json level is golden-float | j['level'] == 'golden-float'
 report.json scene is builtin:fig11a | j['scene'] == 'builtin:fig11a'
-report.json config: V 64, Np 4, M 2 (lagrange2) | (j['config']['V'], j['config']['Np'], j['config']['M']) == (64, 4, 2)
+report.json config: V 68 (64 + M - 1 with the border slots, padded to N_p), Np 4, M 2 (lagrange2) | (j['config']['V'], j['config']['Np'], j['config']['M'], j['config']['border_slots']) == (68, 4, 2, True)
+report.json stream_delays: Table 3 in the streamed length (EXT_I = 68) | (j['config']['stream_delays']['j_delay'], j['config']['stream_delays']['k_delay']) == (17, 68 * 68 // 4)
 report.json config.formats holds the format keys | all(k in j['config']['formats'] for k in ['weight_frac_bits', 'phase_bits', 'guard_bits', 'dda_frac_bits', 'lut_bits', 'color_bits', 'alpha_bits', 'rounding', 'saturation'])
 report.json resources is an object | isinstance(j['resources'], dict) and len(j['resources']) > 0
 report.json cycles is null at a golden level | j['cycles'] is None

@@ -32,4 +32,14 @@ inline bool rtl_formats(const char* name, Formats& f) {
   return false;
 }
 
+// The largest streamed side a configuration's core is built for (its V_MAX): a configuration
+// named for sides up to max_side serves them with the border slots (ARCHITECTURE.md §6), which
+// stream M - 1 more voxels per side, padded up to a multiple of N_p; the table mode streams the
+// paper's (V_MAX = max_side).
+inline int rtl_core_side(int max_side, int taps, int pipelines, bool table_mode) {
+  if (table_mode) return max_side;
+  const int need = max_side + taps - 1;
+  return (need + pipelines - 1) / pipelines * pipelines;
+}
+
 }  // namespace ppconv::hw

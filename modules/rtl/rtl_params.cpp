@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   ppconv::hw::CoreRequest r;
   r.pipelines = std::atoi(argv[1]);
   r.taps = std::atoi(argv[2]);
-  r.max_side = std::atoi(argv[3]);
+  r.max_side = ppconv::hw::rtl_core_side(std::atoi(argv[3]), r.taps, r.pipelines, std::atoi(argv[7]) != 0);
   r.max_base = std::atoi(argv[4]);
   if (!ppconv::hw::rtl_formats(argv[6], r.formats)) {
     std::fprintf(stderr, "%s: unknown format set '%s' (default, narrow)\n", argv[0], argv[6]);

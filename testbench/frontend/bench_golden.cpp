@@ -144,7 +144,7 @@ SizeResult bench_size(int size, int repeats, double opacity_max, double term) {
       return shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, et, th, &map);
     }));
   res.rows.push_back(
-      time_golden("golden-fixed", 1, p, repeats, [&] { return shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer); }));
+      time_golden("golden-fixed", 1, p, repeats, [&] { return shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border); }));
 
   const VolpackResult raw = volpack_render(p.volume, s.transfer, s.view, VolpackPath::raw, repeats);
   Row vr;

@@ -74,6 +74,9 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
   // Progress goes to stderr only once the input is known good: a bad input stays one line.
   set_phase("the preparation of " + scene.file + " (loading the volume, the view)");
   const Prepared p = prepare(scene);
+  if (scene.hardware.border_slots && !p.cfg.border)
+    std::fprintf(stderr, "ppconv: note: %s: hardware.border_slots: the volume's side of 1024 leaves no room for the "
+                         "border slots; this frame streams the paper's slots\n", scene.file.c_str());
   // the run's cost before it starts (the regression's estimate): refused when its memory exceeds
   // what this machine has free; said when it will take over a minute
   {

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -33,13 +34,30 @@ Prepared prepare(const Scene& scene) {
   if (k.M > 32)
     throw InputError(scene.file, "kernel.name",
                      "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
-  p.fz = factorize(scene.view, d, k.phi(), scene.file);
+  // the border slots (ARCHITECTURE.md §6): every slot whose taps touch the volume, slots
+  // -above .. N - 1 + below; the base plane covers their cells
+  bool border = scene.hardware.border_slots;
+  const int above = k.M - 1 + k.first_tap_offset(), below = -k.first_tap_offset();
+  if (border) {
+    // they stream M - 1 more voxels per side: past the core's largest side (1024) a scene that
+    // does not ask for them gets the paper's slots (the report's config.border_slots says so)
+    const int longest = std::max({d[0], d[1], d[2]}), Np = std::max(1, scene.hardware.pipelines);
+    const int streamed = (longest + k.M - 1 + Np - 1) / Np * Np;
+    if (streamed > 1024 && longest <= 1024) {
+      if (scene.hardware.border_slots_given)
+        throw InputError(scene.file, "hardware.border_slots",
+                         "a side of " + std::to_string(longest) + " streams " + std::to_string(streamed) +
+                             " voxels with the border slots, more than the core's largest side, 1024: set it to false");
+      border = false;
+    }
+  }
+  p.fz = factorize(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
   if (p.fz.base_w < 1 || p.fz.base_h < 1 || first.base_w < 1 || first.base_h < 1)
     throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
                      "the view gives an empty base plane (" + std::to_string(p.fz.base_w) + "x" +
                          std::to_string(p.fz.base_h) + ")");
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
-                    scene.file, scene.hardware.V, std::max(p.fz.base_w, p.fz.base_h));
+                    scene.file, scene.hardware.V, std::max(p.fz.base_w, p.fz.base_h), border);
   return p;
 }
 
@@ -64,6 +82,7 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
       {"baseplane", {p.fz.base_w, p.fz.base_h}},
       {"image", {p.view.image_w, p.view.image_h}},
       {"memory_cycle_ns", c.memory_cycle_ns},
+      {"border_slots", c.border},
       {"delays", {{"j_delay", c.j_delay()}, {"k_delay", c.k_delay()}, {"left_folding_delay", c.left_folding_delay()},
                   {"folding_delay", c.folding_delay()}}},
       {"formats",
@@ -88,6 +107,14 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
     j["config"]["formats"]["dda_frac_bits"] = r.extra["rtl"]["core"]["dda_frac_bits"];
   }
   j["config"]["layout"] = c.layout.ext;
+  {
+    // Table 3 in the streamed length (the lengths the frame programs; "delays" are the core's
+    // capacities): with the border slots a row streams EXT_I = N_I + M - 1 (padded to N_p) voxels
+    const long ei = c.layout.ext[size_t(p.fz.axis_i)], ej = c.layout.ext[size_t(p.fz.axis_j)];
+    j["config"]["stream_delays"] = {{"j_delay", ei / c.Np}, {"k_delay", ei * ej / c.Np},
+                                    {"left_folding_delay", ei / c.Np}, {"folding_delay", c.folding_delay()},
+                                    {"streamed_extents", {ei, ej, p.fz.Nk}}};
+  }
   j["resources"] = {
       {"source", "elaboration parameters"},
       {"multipliers", 3 * M * Np},

@@ -26,7 +26,7 @@ const std::map<std::string, std::set<std::string>>& known_keys() {
       {"transfer", {"opacity", "color"}},
       {"view", {"projection", "yaw", "pitch", "distance", "image"}},
       {"kernel", {"name", "width"}},
-      {"hardware", {"pipelines", "memory_cycle_ns", "V"}},
+      {"hardware", {"pipelines", "memory_cycle_ns", "V", "border_slots"}},
       {"format",
        {"weight_frac_bits", "phase_bits", "guard_bits", "dda_frac_bits", "lut_bits", "lut_index_bits", "color_bits",
         "alpha_bits", "rounding", "saturation", "stage_bits"}},
@@ -237,6 +237,8 @@ Scene from_table(const toml::table& t, const std::string& file, const std::strin
   }
   s.hardware.V = r.integer("hardware", "V", 0);
   if (s.hardware.V < 0 || s.hardware.V > 1024) r.fail("hardware.V", "must be 0 (auto) or a side in 1..1024");
+  s.hardware.border_slots = r.boolean("hardware", "border_slots", s.hardware.border_slots);
+  s.hardware.border_slots_given = r.node("hardware", "border_slots") != nullptr;
   // formats
   auto& f = s.format;
   f.weight_frac_bits = r.integer("format", "weight_frac_bits", f.weight_frac_bits);

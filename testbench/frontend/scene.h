@@ -29,6 +29,8 @@ struct HardwareSpec {
   int pipelines = 4;            // N_p
   double memory_cycle_ns = 8;   // T_m
   int V = 0;                    // cube side; 0 = largest side padded to a multiple of N_p
+  bool border_slots = true;     // serve every slot whose taps touch the volume (else the paper's)
+  bool border_slots_given = false;  // the scene sets it (else a side of 1024 falls back to the paper's)
 };
 
 // The render.* keys: the level `render` uses when --level is not given, and the golden renderers'

@@ -13,13 +13,13 @@ namespace ppconv {
 namespace {
 
 // One resampling axis of one slice: for each ray (base-plane column or row) its first tap, its
-// M weights, whether its sample exists (its slot is inside the volume) and whether any tap
-// touches the volume.
+// M weights, whether its sample exists (its slot is one the factorisation serves: in the volume,
+// or with the border slots any whose taps touch it) and whether any tap touches the volume.
 struct AxisTaps {
   std::vector<int> first;
   std::vector<float> w;
   std::vector<uint8_t> exists, touches;
-  void build(int rays, int r0, double A, double B, int N, const Kernel& kr, double inv_sigma) {
+  void build(int rays, int r0, double A, double B, int N, int lo, int hi_add, const Kernel& kr, double inv_sigma) {
     const int M = kr.M, off = kr.first_tap_offset();
     const int n = rays;
     first.assign(n, 0);
@@ -33,7 +33,7 @@ struct AxisTaps {
       const double f = x - slot;
       const int s = static_cast<int>(slot);
       first[r] = s + off;
-      exists[r] = s >= 0 && s < N;
+      exists[r] = s >= lo && s < N + hi_add;
       touches[r] = first[r] + M - 1 >= 0 && first[r] < N;
       kr.weights(f, inv_sigma, wd);
       for (int l = 0; l < M; ++l) w[size_t(r) * M + l] = static_cast<float>(wd[l]);
@@ -118,7 +118,11 @@ struct Band {
     std::vector<std::pair<int, int>> arange;
     std::vector<Px> a;
     std::vector<Px> acc_row(BW);
-    std::vector<int> ncols(ring_n, 0);
+    // per ring slot: the rays whose slot is served ([e0, e1)) and those with a tap in the volume
+    // ([t0, t1)); both runs, as a slot's first tap ascends with the ray
+    std::vector<std::pair<int, int>> erun(ring_n, {0, 0}), trun(ring_n, {0, 0});
+    const bool border = fz.slots_below > 0 || fz.slots_above > 0;
+    Runs ex, act2;
     std::vector<Runs> live(size_t(BH), Runs{{0, BW}});
     std::vector<std::vector<Runs>> need(ring_n, std::vector<Runs>(size_t(BH)));
     std::vector<std::vector<int>> users;  // per a row j: the b rows that read it
@@ -138,9 +142,17 @@ struct Band {
         const double A = fz.A(kp), inv_s = 1.0 / fz.sigma(kp);
         AxisTaps& ct = cols[slot];
         AxisTaps& rt = rows[slot];
-        ct.build(BW, 0, A, fz.Bi(kp), fz.Ni, kr, inv_s);
-        rt.build(BH, w0, A, fz.Bj(kp), fz.Nj, kr, inv_s);
-        ncols[slot] = int(std::count(ct.exists.begin(), ct.exists.end(), 1));
+        ct.build(BW, 0, A, fz.Bi(kp), fz.Ni, -fz.slots_below, fz.slots_above, kr, inv_s);
+        rt.build(BH, w0, A, fz.Bj(kp), fz.Nj, -fz.slots_below, fz.slots_above, kr, inv_s);
+        {
+          int e0 = 0, e1 = BW, t0 = 0, t1 = BW;
+          while (e0 < BW && !ct.exists[e0]) ++e0;
+          while (e1 > e0 && !ct.exists[e1 - 1]) --e1;
+          while (t0 < BW && !ct.touches[t0]) ++t0;
+          while (t1 > t0 && !ct.touches[t1 - 1]) --t1;
+          erun[slot] = {e0, e1};
+          trun[slot] = {t0, t1};
+        }
         const std::vector<uint8_t>& cneed = one_hot ? ct.exists : ct.touches;
         const std::vector<uint8_t>& rneed = one_hot ? rt.exists : rt.touches;
         // the rays that need the slice: cneed is a run [cu0, cu1) since first[] ascends
@@ -279,13 +291,31 @@ struct Band {
       const int k = kp - ahead;  // the slice whose samples are complete
       if (k < 0) continue;
       const int sk = one_hot ? 0 : k % M;
-      const AxisTaps& ct = cols[sk];
       const AxisTaps& rt = rows[sk];
       double wk[64];
       if (!one_hot) kr.weights(-kr.phi(), 1.0 / fz.sigma(k), wk);  // on slice k: phase -phi
       for (int r = 0; r < BH; ++r) {
-        if (!rt.exists[r]) continue;
-        samples += uint64_t(ncols[sk]);
+        // the rays whose sample exists on this row: those of the slots served; with the border
+        // slots and a kernel along k (a ray-consistent sum over M slices, on which the ray's slot
+        // moves with the shear), every ray with a tap in the volume on one of those slices
+        ex.clear();
+        if (!one_hot && border) {
+          for (int n = 0; n < M; ++n) {
+            const int kk = k + off + n;
+            if (kk < 0 || kk >= fz.Nk || wk[n] == 0 || !rows[kk % M].touches[r]) continue;
+            if (trun[kk % M].first < trun[kk % M].second) ex.push_back(trun[kk % M]);
+          }
+          std::sort(ex.begin(), ex.end());
+          size_t m = 0;
+          for (size_t q = 1; q < ex.size(); ++q)
+            if (ex[q].first <= ex[m].second) ex[m].second = std::max(ex[m].second, ex[q].second);
+            else ex[++m] = ex[q];
+          if (!ex.empty()) ex.resize(m + 1);
+        } else if (rt.exists[r] && erun[sk].first < erun[sk].second) {
+          ex.push_back(erun[sk]);
+        }
+        if (ex.empty()) continue;
+        for (const auto& [a0, a1] : ex) samples += uint64_t(a1 - a0);
         const Px* val;
         int lo, hi;
         if (one_hot) {
@@ -324,9 +354,9 @@ struct Band {
         if (!zero_is_empty) lo = 0, hi = BW;  // (then every a and b row is full)
         auto* out = &base.px[size_t(w0 + r) * BW];
         bool stopped = false;  // a ray of the row reached term
-        for (const auto& [s0, e0] : act)
+        intersect(act, ex, act2);
+        for (const auto& [s0, e0] : act2)
           for (int u = std::max(s0, lo); u < std::min(e0, hi); ++u) {
-            if (!ct.exists[u]) continue;
             auto& o = out[u];
             if (o[3] >= term) continue;  // terminated (at 1: saturated, further samples add exactly nothing)
             float ca[3], al;

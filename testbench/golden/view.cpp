@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <limits>
 
 #include "golden/error.h"
@@ -93,7 +94,81 @@ Vec3 Factorization::eye_object() const {
   return {q[0] + eye_frame_origin[0], q[1] + eye_frame_origin[1], q[2] + eye_frame_origin[2]};
 }
 
-Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file) {
+namespace {
+
+// Whether every ray from the perspective eye of `v` to the volume shares one principal axis (the
+// axis of the eye-to-centre direction): for every corner, that component of the direction from
+// the eye is positive (after mirroring) and the largest.
+bool rays_share_one_axis(const ViewSpec& v, const std::array<int, 3>& dims) {
+  const double yaw = v.yaw * kPi / 180, pitch = v.pitch * kPi / 180;
+  const Mat3 Ry = {{{std::cos(yaw), 0, std::sin(yaw)}, {0, 1, 0}, {-std::sin(yaw), 0, std::cos(yaw)}}};
+  const Mat3 Rx = {{{1, 0, 0}, {0, std::cos(pitch), -std::sin(pitch)}, {0, std::sin(pitch), std::cos(pitch)}}};
+  const Mat3 R = mul(Rx, Ry);
+  const double D = v.distance * std::max({dims[0], dims[1], dims[2]});
+  const Vec3 q = apply_t(R, {0, 0, -D});
+  const Vec3 e = {q[0] + (dims[0] - 1) / 2.0, q[1] + (dims[1] - 1) / 2.0, q[2] + (dims[2] - 1) / 2.0};
+  const Vec3 d = apply_t(R, {0, 0, 1});
+  int k = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(d[a]) > std::fabs(d[k])) k = a;
+  const double sign = d[k] < 0 ? -1 : 1;
+  for (int c = 0; c < 8; ++c) {
+    Vec3 w{};
+    for (int a = 0; a < 3; ++a) w[a] = ((c >> a) & 1 ? dims[a] - 1 : 0) - e[a];
+    const double dk = sign * w[k];
+    for (int a = 0; a < 3; ++a)
+      if (a != k && !(dk > 0 && std::fabs(w[a]) <= dk)) return false;
+  }
+  return true;
+}
+
+// What to change when the rays of a perspective view span more than one principal axis: the
+// smallest distance that works at this yaw and pitch, else the nearest yaw that works here.
+[[noreturn]] void refuse_perspective(const ViewSpec& v, const std::array<int, 3>& dims, const std::string& file) {
+  std::ostringstream os;
+  os << "the eye is too close to the volume: the rays of a perspective view must share one principal axis "
+        "(the largest component of each ray's direction), and from distance "
+     << v.distance << " at yaw " << v.yaw << ", pitch " << v.pitch << " they do not";
+  ViewSpec far = v;
+  far.distance = 1e4;
+  if (rays_share_one_axis(far, dims)) {
+    double lo = v.distance, hi = far.distance;  // fails at lo, holds at hi
+    for (int it = 0; it < 100 && hi - lo > 1e-4 * hi; ++it) {
+      ViewSpec m = v;
+      m.distance = std::sqrt(lo * hi) > lo ? std::sqrt(lo * hi) : (lo + hi) / 2;
+      (rays_share_one_axis(m, dims) ? hi : lo) = m.distance;
+    }
+    const double shown = std::ceil(hi * 100) / 100;  // rounded up: the distance shown works
+    os << "; at this yaw and pitch view.distance must be at least " << shown;
+    for (double step = 0.5; step <= 45; step += 0.5)
+      for (double sgn : {-1.0, 1.0}) {
+        ViewSpec y = v;
+        y.yaw = v.yaw + sgn * step;
+        if (rays_share_one_axis(y, dims)) {
+          os << ", or at this distance view.yaw = " << y.yaw;
+          throw InputError(file, "view.distance", os.str());
+        }
+      }
+    throw InputError(file, "view.distance", os.str());
+  }
+  os << "; the view direction is too close to a diagonal between two axes for any distance: change view.yaw or "
+        "view.pitch";
+  for (double step = 0.5; step <= 45; step += 0.5)
+    for (double sgn : {-1.0, 1.0}) {
+      ViewSpec y = v;
+      y.yaw = v.yaw + sgn * step;
+      if (rays_share_one_axis(y, dims)) {
+        os << " (at this distance view.yaw = " << y.yaw << " works)";
+        throw InputError(file, "view.yaw", os.str());
+      }
+    }
+  throw InputError(file, "view.yaw", os.str());
+}
+
+}  // namespace
+
+Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
+                        int slots_below, int slots_above) {
   for (double x : {v.yaw, v.pitch, v.distance})
     if (!std::isfinite(x)) throw InputError(file, "view", "yaw, pitch and distance must be finite numbers");
   if (v.image_w < 1 || v.image_h < 1 || v.image_w > 16384 || v.image_h > 16384)
@@ -103,6 +178,8 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
   fz.perspective = v.perspective;
   fz.dims = dims;
   fz.phi = phi;
+  fz.slots_below = slots_below;
+  fz.slots_above = slots_above;
   const double yaw = v.yaw * kPi / 180, pitch = v.pitch * kPi / 180;
   const Mat3 Ry = {{{std::cos(yaw), 0, std::sin(yaw)}, {0, 1, 0}, {-std::sin(yaw), 0, std::cos(yaw)}}};
   const Mat3 Rx = {{{1, 0, 0}, {0, std::cos(pitch), -std::sin(pitch)}, {0, std::sin(pitch), std::cos(pitch)}}};
@@ -161,7 +238,9 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
   fz.Nj = dims[fz.axis_j];
   fz.Nk = dims[fz.axis_k];
 
-  // Projected cell extremes (slot cells span [phi, N + phi) along i and j).
+  // Projected cell extremes (the served slots' cells span [phi - below, N + above + phi) along i
+  // and j).
+  const double c_lo = phi - slots_below, c_add = phi + slots_above;
   double umin = std::numeric_limits<double>::infinity(), umax = -umin, wmin = umin, wmax = -umin;
   auto extend = [&](double u, double w) {
     umin = std::min(umin, u);
@@ -174,8 +253,8 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
     fz.si = -ds[0] / ds[2];
     fz.sj = -ds[1] / ds[2];
     for (int kk : {0, fz.Nk - 1})
-      for (double i : {phi, fz.Ni + phi})
-        for (double j : {phi, fz.Nj + phi}) extend(i + fz.si * kk, j + fz.sj * kk);
+      for (double i : {c_lo, fz.Ni + c_add})
+        for (double j : {c_lo, fz.Nj + c_add}) extend(i + fz.si * kk, j + fz.sj * kk);
   } else {
     const Vec3 e = fz.to_sheared(fz.eye_object());
     fz.ei = e[0];
@@ -187,20 +266,29 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
       for (int i : {0, fz.Ni - 1})
         for (int j : {0, fz.Nj - 1}) {
           const double dk = kk - fz.k0, di = i - fz.ei, dj = j - fz.ej;
-          if (!(dk > 0) || std::fabs(di) > dk || std::fabs(dj) > dk)
-            throw InputError(file, "view.distance",
-                             "the eye is too close to the volume: its rays do not share one principal axis");
+          if (!(dk > 0) || std::fabs(di) > dk || std::fabs(dj) > dk) refuse_perspective(v, dims, file);
         }
     for (int kk : {0, fz.Nk - 1}) {
       const double sg = fz.sigma(kk);
-      for (double i : {phi, fz.Ni + phi})
-        for (double j : {phi, fz.Nj + phi}) extend(fz.ei + (i - fz.ei) / sg, fz.ej + (j - fz.ej) / sg);
+      for (double i : {c_lo, fz.Ni + c_add})
+        for (double j : {c_lo, fz.Nj + c_add}) extend(fz.ei + (i - fz.ei) / sg, fz.ej + (j - fz.ej) / sg);
     }
   }
-  fz.Ti = -umin;
-  fz.Tj = -wmin;
-  fz.base_w = static_cast<int>(std::ceil(umax - umin));
-  fz.base_h = static_cast<int>(std::ceil(wmax - wmin));
+  // The pixel grid on the cell grid of an anchor slice: there every ray lies on a cell anchor
+  // (integer + phi). Parallel: the slice whose cells project furthest to the low side (slice 0,
+  // or the last one when the shear is negative), as VolPack's intermediate image is placed;
+  // perspective: slice 0, the base plane itself. Moving the volume by whole voxels along i or j
+  // then moves the base plane by whole pixels. T is the smallest offset >= -min with
+  // T = -phi - s k_a (mod 1), s k_a the anchor slice's shift.
+  auto anchored = [&](double mn, double shift) {
+    const double f = -phi - shift;
+    return f + std::ceil(-mn - f - 1e-9);
+  };
+  const double ki = fz.perspective || fz.si >= 0 ? 0 : fz.Nk - 1, kj = fz.perspective || fz.sj >= 0 ? 0 : fz.Nk - 1;
+  fz.Ti = anchored(umin, fz.perspective ? 0 : fz.si * ki);
+  fz.Tj = anchored(wmin, fz.perspective ? 0 : fz.sj * kj);
+  fz.base_w = static_cast<int>(std::ceil(umax + fz.Ti - 1e-9));
+  fz.base_h = static_cast<int>(std::ceil(wmax + fz.Tj - 1e-9));
 
   // 2D warp: base pixel (u, w) -> sheared point (u - Ti, w - Tj, 0) -> object -> image.
   // object = O + u * Eu + w * Ew

@@ -39,7 +39,9 @@ struct Factorization {
   double phi = -0.5;           // cell anchor of the kernel (see Kernel::phi)
   double si = 0, sj = 0;       // parallel shear per slice
   double ei = 0, ej = 0, k0 = 0;  // perspective eye in sheared object space (k0 < 0)
-  double Ti = 0, Tj = 0;       // base-plane offsets
+  double Ti = 0, Tj = 0;       // base-plane offsets (on an anchor slice's cell grid)
+  // the slots served along i and j: [-slots_below, N - 1 + slots_above] (0, 0: the paper's)
+  int slots_below = 0, slots_above = 0;
   int base_w = 0, base_h = 0;  // base-plane size
   Mat34 view{};                // object (x,y,z,1) -> image (x w, y w, w)
   Mat3 warp{};                 // base plane (u, w, 1) -> image (x w, y w, w)
@@ -64,10 +66,15 @@ struct Factorization {
   double D = 0, f = 0, s = 0, cx = 0, cy = 0;
 };
 
-// Factorises the view for a volume. phi is the kernel's cell anchor. Throws InputError
-// (naming `file` and the view.* field) when the eye is inside or too close to the volume,
-// i.e. when the rays do not all share one principal axis.
-Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file);
+// Factorises the view for a volume. phi is the kernel's cell anchor. The base plane covers the
+// cells of the slots served along i and j, [-slots_below, N - 1 + slots_above] (0, 0: the
+// paper's slots, those in the volume; the kernel's above and below: the border slots, every
+// slot whose taps touch the volume). Its pixel grid lies on the cell grid of an anchor slice
+// (view.cpp), so that moving the volume by whole voxels moves the base plane by whole pixels.
+// Throws InputError (naming `file` and the view.* field) when the eye is inside or too close to
+// the volume, i.e. when the rays do not all share one principal axis.
+Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
+                        int slots_below = 0, int slots_above = 0);
 
 Mat3 invert(const Mat3& m);
 

@@ -22,7 +22,7 @@ hw::CoreRequest rtl_request(const hw::RtlConfig& c) {
   hw::CoreRequest r;
   r.pipelines = c.pipelines;
   r.taps = c.taps;
-  r.max_side = c.max_side;
+  r.max_side = hw::rtl_core_side(c.max_side, c.taps, c.pipelines, c.table_mode);
   r.max_base = c.max_base;
   hw::rtl_formats(c.formats, r.formats);
   r.formats.voxel_bits = c.voxel_bits;
@@ -48,10 +48,9 @@ RtlChoice select_rtl_config(const std::vector<const Prepared*>& frames, int base
     else if (c.taps != p.cfg.M) no = "kernel.name";
     else if (c.voxel_bits != p.cfg.fmt.voxel_bits) no = "volume.type";
     else if (!same_formats(r.formats, p.cfg.fmt)) no = "format";
-    else if (p.cfg.V > c.max_side) no = "volume.size";
+    else if (p.cfg.V > r.max_side) no = "volume.size";
     else if (base_max > c.max_base) no = "view.image";
     else if (p.cfg.kernel.antialiasing()) no = "kernel.name";
-    else if (p.cfg.border) no = "hardware.border";
     else if (c.table_mode != table_mode) no = "table mode";
     if (!no.empty()) {
       if (why.empty() || c.pipelines == p.cfg.Np) why = std::string(c.name) + " differs in " + no;

@@ -57,8 +57,10 @@ TEST(SceneBuiltins, SmallOnesPrepare) {
     Prepared p;
     ASSERT_NO_THROW(p = prepare(s));
     const int side = std::max({p.volume.dims[0], p.volume.dims[1], p.volume.dims[2]});
-    EXPECT_GE(p.cfg.V, side);
-    EXPECT_LT(p.cfg.V, side + p.cfg.Np);
+    // the largest side, with the border slots' M - 1 (unless it leaves no room), padded to N_p
+    const int streamed = side + (p.cfg.border ? p.cfg.M - 1 : 0);
+    EXPECT_GE(p.cfg.V, streamed);
+    EXPECT_LT(p.cfg.V, streamed + p.cfg.Np);
     EXPECT_EQ(p.cfg.V % p.cfg.Np, 0);
     EXPECT_GE(p.cfg.M, 1);
     ++prepared;

@@ -23,7 +23,7 @@ TEST(ScenePrepare, EyeTooCloseToTheVolumeNamesViewDistance) {
 }
 
 TEST(ScenePrepare, PipelinesNotDividingVNamesHardwarePipelines) {
-  const Scene s = parse("[volume]\nsize = [8, 8, 8]\n[hardware]\nV = 10\npipelines = 4\n");
+  const Scene s = parse("[volume]\nsize = [8, 8, 8]\n[hardware]\nV = 10\npipelines = 4\nborder_slots = false\n");
   EXPECT_TRUE(throws_input_error([&] { prepare(s); }, "hardware.pipelines", "test.toml"));
 }
 

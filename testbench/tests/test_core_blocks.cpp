@@ -201,7 +201,7 @@ TEST(WeightGenerator, TheCoresRomIsGoldensGeneratorAtEveryPhase) {
 // along +z (i = x, j = y, k = z, not mirrored), the paper's stream: X_p = Y_p = Z_p = 8.
 TEST(Driver, TheRegistersOfAnEightCubeAlongZ) {
   const Prepared p = prepare(load_scene("builtin:sphere256", {"volume.size=8", "view.yaw=0", "view.pitch=0",
-                                                              "kernel.name=lagrange3"}));
+                                                              "kernel.name=lagrange3", "hardware.border_slots=false"}));
   ASSERT_EQ(p.fz.axis_k, 2);
   ASSERT_FALSE(p.fz.mirror_k);
   const FrameProgram f = program_of(p);

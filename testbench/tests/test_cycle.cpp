@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "arch_common.h"
+#include "border_util.h"
 #include "levels/host.h"
 #include "modules/system.h"
 
@@ -118,6 +119,19 @@ TEST(CycleBitExact, BorderSlots) {
                          p.cfg = elaborate(p.volume.dims, 8, p.cfg.kernel, p.cfg.fmt, p.cfg.Np, p.cfg.memory_cycle_ns,
                                            p.source, 0, std::max(p.fz.base_w, p.fz.base_h), true);
                        });
+}
+
+// The volumes that fill their box (the border-slot tests' opaque cube and 0/255 checkerboard),
+// along every principal axis from either side, parallel and perspective: bit-exact with
+// golden-fixed, which renders them as the same volumes padded with empty voxels
+// (BorderSlots.GoldenFixedAgreesWithThePaddedVolumeWithinItsFormat).
+TEST(CycleBitExact, VolumesThatFillTheirBoxAlongEveryAxis) {
+  using namespace ppconv::border_test;
+  for (const View& v : axis_views())
+    for (bool persp : {false, true}) {
+      const Case c{persp ? "box" : "lagrange3", v, persp, !persp};
+      expect_bit_exact("builtin:sphere256", sets(c, true), [&](Prepared& p) { fill(p, c.checker); });
+    }
 }
 
 // The side band (the tags of Tables 2 and 3, the waves' sheared positions) cleared at its source

@@ -156,6 +156,17 @@ TEST(Rtl, TheExtremesReduced) {
                "32x8x20", "np2_m2_v32");
 }
 
+// A checkerboard that fills its box (the phantom's corner cell is opaque): the border slots at the
+// rtl level, along every principal axis from either side.
+TEST(Rtl, TheBorderSlotsOfAVolumeThatFillsItsBox) {
+  for (const auto& v : kViews)
+    expect_clean(rtl_run("builtin:fig11b", with({"volume.size=30", "volume.period=4", "hardware.pipelines=2",
+                                                 "kernel.name=lagrange2", "view.image=[64,64]"},
+                                                v),
+                         lockstep()),
+                 json(v).dump(), "np2_m2_v32");
+}
+
 TEST(Rtl, EveryFaultFailsTheRtlLevelsCrossCheck) {
   // the fault-select register of the Verilog core; saturation-off needs stage registers narrower
   // than the overshoot, which no default configuration has (its fault shows at the cycle level)

@@ -3,18 +3,22 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "golden/shearwarp.h"
 #include "frontend/render.h"
+#include "border_util.h"
 
 using namespace ppconv;
 
 namespace {
 
-Prepared smooth_scene(bool perspective, const std::string& kernel, double yaw = 28, double pitch = 17) {
+Prepared smooth_scene(bool perspective, const std::string& kernel, double yaw = 28, double pitch = 17,
+                      bool border = true) {
   Scene s = load_scene("builtin:sphere256", {"volume.name=blobs", "volume.size=[64,64,64]", "view.image=[160,160]", "kernel.name=" + kernel,
                                              "view.yaw=" + std::to_string(yaw), "view.pitch=" + std::to_string(pitch),
-                                             "transfer.opacity=[[0,0.0],[255,0.25]]"});
+                                             "transfer.opacity=[[0,0.0],[255,0.25]]",
+                                             std::string("hardware.border_slots=") + (border ? "true" : "false")});
   s.view.perspective = perspective;
   s.view.distance = 3.0;
   return prepare(s);
@@ -69,26 +73,36 @@ TEST(ShearWarpAgainstRayCaster, BoundRejectsAWrongView) {
   EXPECT_LT(db, kSameImageDb);
 }
 
+// The paper's slots: every voxel once. The border slots: every slot whose taps touch the volume,
+// (N_i + M - 1)(N_j + M - 1) a slice, each met by one ray under a parallel projection.
 TEST(ShearWarp, ParallelProjectionSamplesEveryVoxelExactlyOnce) {
-  for (const char* k : {"nearest", "lagrange2", "lagrange3"}) {
-    const Prepared p = smooth_scene(false, k);
-    const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
-    EXPECT_EQ(r.samples, p.volume.voxels()) << k;
-    const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
-    EXPECT_EQ(f.samples, p.volume.voxels()) << k;
-  }
+  for (const char* k : {"nearest", "lagrange2", "lagrange3"})
+    for (bool border : {false, true}) {
+      const Prepared p = smooth_scene(false, k, 28, 17, border);
+      const uint64_t M = uint64_t(p.cfg.M);
+      const uint64_t slots = border ? (uint64_t(p.fz.Ni) + M - 1) * (uint64_t(p.fz.Nj) + M - 1) * uint64_t(p.fz.Nk)
+                                    : p.volume.voxels();
+      const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
+      EXPECT_EQ(r.samples, slots) << k << (border ? " border" : "");
+      const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+      EXPECT_EQ(f.samples, slots) << k << (border ? " border" : "");
+    }
 }
 
 TEST(ShearWarp, PerspectiveDisablesTheVoxelsNoRayMeets) {
-  const Prepared p = smooth_scene(true, "lagrange3");
-  const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
-  // Slice k is met by about (N / sigma(k))^2 rays: sum over k of N_i N_j / sigma(k)^2.
-  double expect = 0;
-  for (int k = 0; k < p.fz.Nk; ++k) expect += double(p.fz.Ni) * p.fz.Nj / (p.fz.sigma(k) * p.fz.sigma(k));
-  EXPECT_LT(r.samples, p.volume.voxels());
-  EXPECT_NEAR(double(r.samples), expect, 0.03 * expect);
-  const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
-  EXPECT_NEAR(double(f.samples), double(r.samples), 1e-3 * r.samples);
+  for (bool border : {false, true}) {
+    const Prepared p = smooth_scene(true, "lagrange3", 28, 17, border);
+    const auto r = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render);
+    // Slice k is met by about (N / sigma(k))^2 rays: sum over k of N_i N_j / sigma(k)^2 (with the
+    // border slots N + M - 1 slots along i and j).
+    const double e = border ? p.cfg.M - 1 : 0;
+    double expect = 0;
+    for (int k = 0; k < p.fz.Nk; ++k) expect += (p.fz.Ni + e) * (p.fz.Nj + e) / (p.fz.sigma(k) * p.fz.sigma(k));
+    EXPECT_LT(r.samples, (p.fz.Ni + e) * (p.fz.Nj + e) * p.fz.Nk);
+    EXPECT_NEAR(double(r.samples), expect, 0.03 * expect);
+    const auto f = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+    EXPECT_NEAR(double(f.samples), double(r.samples), 1e-3 * r.samples);
+  }
 }
 
 TEST(ShearWarp, ThreadsDoNotChangeTheImage) {
@@ -108,7 +122,7 @@ TEST(ShearWarp, NearTransparentDataOver1024SlicesMatchesTheClosedForm) {
   ASSERT_EQ(p.fz.Nk, 1024);
   const double expect = 1 - std::pow(1 - 0.002, 1024);
   const auto fl = shearwarp_float(p.volume, p.fz, p.cfg.kernel, s.transfer, s.render);
-  const auto fx = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+  const auto fx = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
   const int u = p.fz.base_w / 2, w = p.fz.base_h / 2;
   EXPECT_NEAR(fl.baseplane.at(u, w)[3], expect, 1e-4);
   // Fixed: alpha 0.002 is 8.19 in Q1.12 and rounds to 8 (error 0.023 relative); each of the
@@ -146,7 +160,11 @@ TEST(Figure11, BoxKernelAliasesLessThanNearestOnTheOpaqueCheckerboard) {
   // Fig. 11(b)/(c): the 128^3 checkerboard at 64 cycles, perspective, nearest against the 3x3x3
   // box, each measured against a 4x4 supersampled ray cast of the same view on the mip-mapped
   // volume (the reference for "what a non-aliased image looks like").
-  const std::vector<std::string> small = {"view.image=[128,128]"};
+  // The paper's slots: the aliasing is measured inside the checkerboard, against a ray cast whose
+  // silhouette stops at the volume's faces; the border slots add the box kernel's band around
+  // them (a voxel wide, opaque here), which measured 26.3 dB against nearest's 26.2 (33.3 dB with
+  // the paper's slots, 2026-12-19).
+  const std::vector<std::string> small = {"view.image=[128,128]", "hardware.border_slots=false"};
   Prepared b = prepare(load_scene("builtin:fig11b", small));
   Prepared c = prepare(load_scene("builtin:fig11c", small));
   Prepared ref = b;
@@ -157,4 +175,88 @@ TEST(Figure11, BoxKernelAliasesLessThanNearestOnTheOpaqueCheckerboard) {
   std::cout << "Fig. 11(b) nearest: " << nearest_db << " dB, Fig. 11(c) box: " << box_db
             << " dB against the supersampled ray cast\n";
   EXPECT_GT(box_db, nearest_db + 3.0);
+}
+
+// ---- The border slots: every sample whose taps touch the volume is computed. A volume that
+// fills its box renders the same base plane as the same volume padded with empty voxels along
+// the resampled axes (moved by whole pixels), along every principal axis and from either side,
+// parallel and perspective, for every kernel with taps on both sides of a sample.
+namespace {
+
+using namespace ppconv::border_test;
+
+std::vector<Case> border_cases() {
+  std::vector<Case> cs;
+  for (const char* k : {"lagrange2", "lagrange3", "box"})
+    for (const View& v : axis_views())
+      for (bool persp : {false, true})
+        for (bool checker : {false, true}) cs.push_back({k, v, persp, checker});
+  return cs;
+}
+
+std::string name(const Case& c) {
+  return c.kernel + (c.perspective ? " perspective" : " parallel") + (c.checker ? " checkerboard" : " cube") +
+         " yaw " + std::to_string(int(c.view.yaw)) + " pitch " + std::to_string(int(c.view.pitch));
+}
+
+}  // namespace
+
+TEST(BorderSlots, AFilledVolumeRendersAsTheSameVolumePaddedWithEmptyVoxels) {
+  std::set<std::pair<int, bool>> axes;  // (principal axis, mirrored) met
+  double worst = 0;
+  for (const Case& c : border_cases()) {
+    const Prepared a = scene(c, true);
+    const Prepared b = padded_scene(c, a);
+    axes.insert({a.fz.axis_k, a.fz.mirror_k});
+    const auto ra = shearwarp_float(a.volume, a.fz, a.cfg.kernel, a.transfer, a.render, 1);
+    const auto rb = shearwarp_float(b.volume, b.fz, b.cfg.kernel, b.transfer, b.render, 1);
+    const Difference d = compare_shifted(ra.baseplane, a.fz, rb.baseplane, b.fz);
+    ASSERT_TRUE(d.aligned) << name(c);
+    // float rounding: the two sums are the same terms, the padded one with zero terms between
+    EXPECT_LE(d.inside, 1e-6) << name(c);
+    EXPECT_LE(d.outside, 1e-6) << name(c);  // the padded plane holds nothing beyond
+    worst = std::max(worst, d.inside);
+  }
+  std::cout << "largest difference over " << border_cases().size() << " views: " << worst << "\n";
+  EXPECT_EQ(axes.size(), 6u);  // x, y and z, each from both sides
+}
+
+// The check can fail: the paper's slots (those in the volume) lose the samples next to the low
+// faces, a staircase up to two pixels wide along the silhouette.
+TEST(BorderSlots, ThePapersSlotsLoseTheSamplesNextToTheLowFaces) {
+  int lost = 0, n = 0;
+  for (const Case& c : border_cases()) {
+    if (c.checker || c.perspective) continue;
+    const Prepared a = scene(c, false);
+    const Prepared b = padded_scene(c, a);
+    const auto ra = shearwarp_float(a.volume, a.fz, a.cfg.kernel, a.transfer, a.render, 1);
+    const auto rb = shearwarp_float(b.volume, b.fz, b.cfg.kernel, b.transfer, b.render, 1);
+    const Difference d = compare_shifted(ra.baseplane, a.fz, rb.baseplane, b.fz);
+    ++n;
+    if (d.inside > 0.1 || d.outside > 0.1) ++lost;
+  }
+  EXPECT_EQ(lost, n);
+}
+
+// golden-fixed, the hardware's arithmetic: the same, within the format's rounding. Both scenes
+// use the same DDA width; what still differs is the DDAs' start values (the base-plane offsets
+// differ by whole pixels, the slot 0 cell boundary T0 = (phi - B(k)) / A(k) is rounded to F
+// fraction bits from a different B), which can move a phase by one step of 2^-P.
+TEST(BorderSlots, GoldenFixedAgreesWithThePaddedVolumeWithinItsFormat) {
+  double worst = 0;
+  int exact = 0, n = 0;
+  for (const Case& c : border_cases()) {
+    const Prepared a = scene(c, true);
+    const Prepared b = padded_scene(c, a);
+    const auto ra = shearwarp_fixed(a.volume, a.fz, a.cfg.kernel, a.cfg.fmt, a.transfer, nullptr, a.cfg.border);
+    const auto rb = shearwarp_fixed(b.volume, b.fz, b.cfg.kernel, b.cfg.fmt, b.transfer, nullptr, b.cfg.border);
+    const Difference d = compare_shifted(ra.baseplane, a.fz, rb.baseplane, b.fz);
+    ASSERT_TRUE(d.aligned) << name(c);
+    EXPECT_EQ(d.outside, 0.0) << name(c);
+    worst = std::max(worst, d.inside);
+    exact += d.inside == 0.0;
+    ++n;
+    EXPECT_LE(d.inside, 1e-6) << name(c);
+  }
+  std::cout << "golden-fixed: " << exact << " of " << n << " views bit-exact, largest difference " << worst << "\n";
 }

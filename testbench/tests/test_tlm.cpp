@@ -12,6 +12,7 @@
 
 #include "golden/shearwarp.h"
 #include "frontend/render.h"
+#include "border_util.h"
 #include "levels/cycle_level.h"
 #include "levels/child.h"
 #include "levels/tlm_level.h"
@@ -125,6 +126,14 @@ TEST(TlmBitExact, MirroredSliceOrdersAndEveryAxis) {
   for (auto [y, pch] : {std::pair{-100.0, 20.0}, {80.0, -30.0}, {10.0, 70.0}, {10.0, -70.0}, {200.0, 5.0}})
     expect_tlm_bit_exact("builtin:sphere256",
                          with(kBlobs, {"view.yaw=" + std::to_string(y), "view.pitch=" + std::to_string(pch)}));
+}
+TEST(TlmBitExact, VolumesThatFillTheirBoxAlongEveryAxis) {
+  using namespace ppconv::border_test;
+  for (const View& v : axis_views())
+    for (bool persp : {false, true}) {
+      const Case c{persp ? "lagrange2" : "lagrange3", v, persp, persp};
+      expect_tlm_bit_exact("builtin:sphere256", sets(c, true), [&](Prepared& p) { fill(p, c.checker); });
+    }
 }
 TEST(TlmBitExact, NonCubicVolume) { expect_tlm_bit_exact("builtin:sphere256", kBlobs); }
 TEST(TlmBitExact, OnePipeline) { expect_tlm_bit_exact("builtin:fig11a", {"hardware.pipelines=1"}); }
@@ -260,7 +269,7 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
         Prepared p = prepare(load_scene("builtin:sphere256", sets));
         if (bits == 16) sixteen_bits(p);
         // a voxel that shows in golden-fixed's image when changed to a value far from its own
-        const auto clean = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+        const auto clean = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
         const int vmax = p.volume.max_value();
         int xyz[3] = {0, 0, 0};
         uint16_t now = 0;
@@ -272,7 +281,7 @@ TEST(TlmBanks, TheImageComesFromTheBankTargets) {
           const uint16_t old = v;
           now = uint16_t(old > vmax / 2 ? 0 : vmax);
           v = now;
-          dirty = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer);
+          dirty = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
           v = old;
           effect = compare_images(clean.baseplane, dirty.baseplane).max_abs;
         }

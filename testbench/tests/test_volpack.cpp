@@ -196,6 +196,36 @@ TEST(Volpack, WrongViewFails) {
   }
 }
 
+// Volumes whose data reaches their faces (an opaque cube and a 0/255 checkerboard filling 64^3):
+// with the border slots, golden-float in VolPack's mode agrees with VolPack as closely as on
+// brainsmall, whose data stays off the faces. With the paper's slots the samples next to the low
+// faces are lost and the same views measured 28.6-32.3 dB (cube) and 31.7 dB (checkerboard),
+// which the second half checks still happens (the comparison can fail).
+TEST(Volpack, AVolumeThatFillsItsBoxAgreesAsCloselyAsOneWithEmptyFaces) {
+  for (const char* kind : {"cube", "checker"})
+    for (const auto& v : kViews) {
+      std::vector<std::string> sets = kVolpackMode;
+      for (const std::string& s : {std::string("volume.name=") + kind, std::string("volume.size=64"),
+                                   std::string("volume.period=16"), std::string("transfer.opacity=[[0,0.0],[255,0.9]]"),
+                                   "view.yaw=" + std::to_string(v.yaw), "view.pitch=" + std::to_string(v.pitch)})
+        sets.push_back(s);
+      Prepared border = prepare(load_scene("builtin:sphere256", sets));
+      for (auto& x : border.volume.data)
+        if (std::string(kind) == "cube") x = 255;  // the phantom's cube leaves its faces empty
+      sets.push_back("hardware.border_slots=false");
+      Prepared paper = prepare(load_scene("builtin:sphere256", sets));
+      paper.volume = border.volume;
+      const Image vp = volpack_render(border.volume, border.transfer, border.view, VolpackPath::raw).image;
+      const double with = compare_images(vp, golden_float(border)).psnr_db;
+      const double without = compare_images(vp, golden_float(paper)).psnr_db;
+      const std::string n = std::string(kind) + "_" + view_name(v.yaw, v.pitch);
+      record("psnr_pre_border_" + n, with);
+      record("psnr_pre_paper_slots_" + n, without);
+      EXPECT_GT(with, kPreBoundDb) << n;
+      EXPECT_LT(without, kPreBoundDb - 10) << n;
+    }
+}
+
 // VolPack's two paths (the benchmark times both) render the same picture: measured identical
 // (max |error| 0) for every view here; one 8-bit step is allowed.
 TEST(Volpack, RawAndClassifiedPathsAgree) {
