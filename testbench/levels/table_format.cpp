@@ -57,10 +57,14 @@ std::string format_table(int n, const json& t) {
       os << line;
     }
   } else if (n == 4) {
+    bool whole = false;
+    for (const auto& r : t) whole |= r.contains("Vmax_whole_frame");
     os << "Table 4: maximum volume dimension V for a frame rate. Paper's model: equation 15 with the read cycles\n"
-          "per voxel counted in simulation (1/N_p), rounded to the nearest integer as the paper does; in brackets,\n"
-          "the largest V (a multiple of N_p) whose whole measured frame (register writes, preamble, reads, drain)\n"
-          "fits 1/N_f\n";
+          "per voxel counted in simulation (1/N_p), rounded to the nearest integer as the paper does"
+       << (whole ? "; in brackets,\n"
+                   "the largest V (a multiple of N_p) whose whole measured frame (register writes, preamble, reads, drain)\n"
+                   "fits 1/N_f\n"
+                 : "\n");
     os << "N_f \\ N_p";
     for (int np : {2, 4, 8, 16, 32, 64}) os << "\t" << np;
     os << "\n";

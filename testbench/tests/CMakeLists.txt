@@ -76,6 +76,11 @@ set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETU
 add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
 
+# ppconv report (the paper's results as one Markdown report): its quick variant twice, the same
+# deterministic values and images both times; its bad input.
+add_test(NAME cli_report COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-report.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_report PROPERTIES TIMEOUT 600 LABELS cli)
+
 # The front door (issue 12): reports that rerun their run, the run's metadata, hostile inputs.
 ppconv_test(ppconv_frontdoor_tests scene 600 test_frontdoor.cpp)
 add_test(NAME cli_frontdoor COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-frontdoor.sh $<TARGET_FILE:ppconv>)
