@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# End-to-end tests of `ppconv report` (CTest `cli_report`): bad input exits 2 with one line naming
+# End-to-end tests of `ppconv report` (CTest `cli_report`, `cli_report_rerun`): bad input exits 2 with one line naming
 # the option before any work and writes nothing; `ppconv report --quick` writes report.md with
 # Tables 1-4 and their verdicts, Fig. 11 (a)-(f) as images and the plots, every verdict holds, and
 # a second run into another folder reproduces report.json's deterministic values and every image
 # byte for byte. Checks values, never times.
-# Usage: scripts/test-report.sh PATH-TO-PPCONV
+# Usage: scripts/test-report.sh PATH-TO-PPCONV [--rerun]
+#   without --rerun: the bad input and one quick report (CTest `cli_report`, the default suite);
+#   --rerun: also the second run and the comparison (CTest `cli_report_rerun`, label slow).
 set -u
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
+if [ $# -lt 1 ] || [ ! -x "$1" ] || { [ $# -ge 2 ] && [ "$2" != --rerun ]; }; then
+  echo "usage: $0 PATH-TO-PPCONV [--rerun]" >&2
   exit 2
 fi
 PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+rerun=0
+[ "${2:-}" = --rerun ] && rerun=1
 T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-report.XXXXXX") || exit 2
 trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 2
@@ -47,9 +51,6 @@ if [ ! -e "$T/x" ] && [ -z "$(ls -A "$T/hasmd/report.md")" ]; then ok "bad input
 run report --quick --out "$T/r1" --quiet
 rc1=$rc
 if [ "$rc1" -eq 0 ]; then ok "report --quick: every verdict holds (exit 0)"; else fail "report --quick exits $rc1" "$(tail -c 600 "$T/err.txt") $(cat "$T/out.txt")"; fi
-cp "$T/out.txt" "$T/out1.txt"
-run report --quick --out "$T/r2" --quiet
-if [ "$rc" -eq "$rc1" ]; then ok "the rerun exits the same"; else fail "the rerun exits $rc, the first $rc1"; fi
 
 if python3 - "$T/r1" <<'EOF'; then ok "report.md holds Tables 1-4 with verdicts, Fig. 11 (a)-(f), the plots"; else fail "report.md's content"; fi
 import json, os, re, sys
@@ -92,6 +93,13 @@ need(10 < f['d_vs_f']['golden_float']['psnr_db'] < 80, '(d) vs (f) a finite PSNR
 sys.exit(0 if ok else 1)
 EOF
 
+if [ "$rerun" -eq 0 ]; then
+  echo "$passed passed, $failed failed (the rerun's comparison: --rerun, CTest cli_report_rerun)"
+  [ "$failed" -eq 0 ]
+  exit
+fi
+run report --quick --out "$T/r2" --quiet
+if [ "$rc" -eq "$rc1" ]; then ok "the rerun exits the same"; else fail "the rerun exits $rc, the first $rc1"; fi
 if python3 - "$T/r1/report.json" "$T/r2/report.json" <<'EOF'; then ok "a rerun reproduces every deterministic value"; else fail "the rerun's values differ"; fi
 import json, sys
 a = json.load(open(sys.argv[1]))['values']

@@ -76,10 +76,13 @@ set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETU
 add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
 
-# ppconv report (the paper's results as one Markdown report): its quick variant twice, the same
-# deterministic values and images both times; its bad input.
+# ppconv report (the paper's results as one Markdown report): its bad input and its quick variant
+# (the default suite); the quick variant twice, the same deterministic values and images both
+# times (slow: two runs).
 add_test(NAME cli_report COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-report.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_report PROPERTIES TIMEOUT 600 LABELS cli)
+add_test(NAME cli_report_rerun COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-report.sh $<TARGET_FILE:ppconv> --rerun)
+set_tests_properties(cli_report_rerun PROPERTIES TIMEOUT 900 LABELS "cli;slow")
 
 # The front door (issue 12): reports that rerun their run, the run's metadata, hostile inputs.
 ppconv_test(ppconv_frontdoor_tests scene 600 test_frontdoor.cpp)
