@@ -333,8 +333,11 @@ int cmd_report(const ReportArgs& a, const std::string& cmdline) {
   // ---- Fig. 11 ----
   // --quick: the checkerboard's scenes keep their 128^3 (at 64^3 a 128^2 image of it is another
   // scene, whose aliasing the paper does not show), into 128^2; the others at 64^3 into 128^2
-  std::vector<std::string> reduce, reduce_bc;
-  if (a.quick) reduce = {"volume.size=64", "view.image=[128,128]"}, reduce_bc = {"view.image=[128,128]"};
+  // The aliasing renders stream the paper's slots (as Fig. 11 was rendered): the checkerboard fills
+  // its volume, and the border slots add the box kernel's opaque band around its faces, which the
+  // ray cast's silhouette does not have (test_shearwarp.cpp, Figure11.*)
+  std::vector<std::string> reduce, reduce_bc = {"hardware.border_slots=false"};
+  if (a.quick) reduce = {"volume.size=64", "view.image=[128,128]"}, reduce_bc.push_back("view.image=[128,128]");
   auto with = [&](std::vector<std::string> s) {
     s.insert(s.begin(), reduce.begin(), reduce.end());
     return s;
@@ -498,6 +501,9 @@ int cmd_report(const ReportArgs& a, const std::string& cmdline) {
      << " (`ppconv compare fig11/a/final.exr fig11/a-raycast/final.exr`; the cube's edges, where a shear-warp "
         "pixel and a ray-cast pixel straddle the silhouette differently, are most of the error).\n\n";
   md << "### (b)/(c): aliasing, nearest against the 3x3x3 box, and the aa- kernels against the fixed box\n\n"
+     << "These renders stream the paper's slots (`hardware.border_slots = false`, as the paper drew Fig. 11): the "
+        "checkerboard fills its volume, and the border slots would add the box kernel's opaque band around its faces, "
+        "which the ray cast's silhouette does not have.\n\n"
      << "Each kernel on (b)'s view against the same view by the ray caster with 4x4 rays a pixel on the mip-mapped "
      << "volume (`fig11/bc-reference`, the non-aliased reference; `" << rd["bc-reference"].command << "`); PSNR over "
      << "RGBA, `ppconv compare fig11/NAME/final.exr fig11/bc-reference/final.exr`. Higher is less aliasing.\n\n"
