@@ -60,7 +60,7 @@ target_compile_definitions(ppconv_scene PUBLIC PPCONV_SOURCE_DIR="${PROJECT_SOUR
 target_link_libraries(ppconv_scene PUBLIC ppconv_golden ppconv_support
                       OpenEXR::OpenEXR PNG::PNG nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 
-add_library(ppconv_frontend STATIC render.cpp table_verdict.cpp estimate.cpp bench.cpp)
+add_library(ppconv_frontend STATIC render.cpp table_verdict.cpp estimate.cpp bench.cpp fixed_sweep.cpp)
 target_include_directories(ppconv_frontend PUBLIC ${PROJECT_SOURCE_DIR}/testbench)
 target_compile_options(ppconv_frontend PRIVATE ${PPCONV_WARNINGS})
 target_link_libraries(ppconv_frontend PUBLIC ppconv_scene ppconv_levels ppconv_golden ppconv_support

@@ -14,6 +14,7 @@
 #include "frontend/estimate.h"
 #include "frontend/image_io.h"
 #include "frontend/bench.h"
+#include "frontend/fixed_sweep.h"
 #include "frontend/render.h"
 #include "frontend/report_meta.h"
 #include "frontend/table_verdict.h"
@@ -293,6 +294,8 @@ int main(int argc, char** argv) {
   auto* regress = ppconv::regress::add_regress_command(app, regress_opt);
   ppconv::BenchArgs bench_args;
   auto* bench = ppconv::add_bench_subcommand(app, bench_args);
+  ppconv::FixedSweepArgs sweep_args;
+  auto* fixed_sweep = ppconv::add_fixed_sweep_subcommand(app, sweep_args);
 
   try {
     app.parse(argc, argv);
@@ -403,6 +406,11 @@ int main(int argc, char** argv) {
       std::string cmdline;
       for (int i = 0; i < argc; ++i) cmdline += (i ? " " : "") + std::string(argv[i]);
       return ppconv::cmd_bench(bench_args, cmdline);
+    }
+    if (*fixed_sweep) {
+      std::string cmdline = "ppconv";
+      for (int i = 1; i < argc; ++i) cmdline += " " + std::string(argv[i]);
+      return ppconv::cmd_fixed_sweep(sweep_args, cmdline);
     }
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());

@@ -61,6 +61,11 @@ Scene parse_scene_json(const nlohmann::json& j, const std::string& file, const s
                        const std::vector<std::string>& overrides = {});
 Volume load_scene_volume(const Scene& s);
 
+// format.preset: sets the format keys of the named preset (README "Fixed-point error analysis");
+// false for an unknown name.
+bool apply_format_preset(const std::string& name, Formats* f);
+const std::vector<std::string>& format_preset_names();
+
 // A built-in scene: one of the TOML files in testbench/frontend/scenes/ (name = the file's stem).
 struct BuiltinScene {
   const char* name;

@@ -13,6 +13,8 @@
 #   regress ppconv regress: the small matrix (regress/small.toml), its failures, shards and bad input
 #   slurm   ppconv regress --slurm on a one-node Slurm cluster it starts (skipped unless root with
 #           slurm-wlm and munge installed)
+#   extremes the numerical extremes (test_extremes.cpp): golden-fixed within the bounds of
+#           golden/fixed_error.h, and bit-exact at the tlm and cycle levels
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -44,6 +46,8 @@ ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
 ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
+ppconv_test(ppconv_extremes_tests extremes 900 test_extremes.cpp)
+ppconv_test(ppconv_extremes_slow_tests slow 1800 test_extremes_slow.cpp)
 ppconv_test(ppconv_rtl_tests rtl 900 test_rtl.cpp)
 if(PPCONV_RTL_SLOW)
   ppconv_test(ppconv_rtl_slow_tests rtl-slow 1800 test_rtl_slow.cpp)
@@ -73,6 +77,8 @@ add_test(NAME regress_slurm COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-slurm.sh 
 set_tests_properties(regress_slurm PROPERTIES TIMEOUT 600 LABELS slurm SKIP_RETURN_CODE 77)
 
 # ppconv bench (the speed-for-accuracy trade): its rows' columns and deterministic values, its bad input.
+add_test(NAME cli_fixed_sweep COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-fixed-sweep.sh $<TARGET_FILE:ppconv>)
+set_tests_properties(cli_fixed_sweep PROPERTIES TIMEOUT 600 LABELS cli)
 add_test(NAME cli_bench COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-bench.sh $<TARGET_FILE:ppconv>)
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 600 LABELS cli)
 

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "golden/dda.h"
+#include "golden/fixed_error.h"
 #include "golden/shearwarp.h"
 #include "frontend/render.h"
 
@@ -45,31 +46,13 @@ double exact_sample(const Prepared& p, int u, int w, int k, int* slot_i, int* sl
   return s;
 }
 
-// The bound of format.h, derived step by step (interpolating kernels, one-hot k-pass):
-//  Sw   = max sum |w_l| (1, or 1.25 for lagrange3 at tau = +-1/2);
-//  Lf   = max |d(sum w_l v_l)/df| per unit of value range: 1 for lagrange2 and lagrange3;
-//  df   = phase truncation 2^-P plus the DDA error (< 2^-P by the auto rule): 2 * 2^-P;
-//  dw   = sum |w_q - w| <= (2M - 1) 2^-(W+1) (M roundings, the residual carries up to M halves);
-//  rho  = 1/2 for round-to-nearest, 1 for truncation (per rounding, in units of the result).
-//  i-pass: e_a = dw vmax + Lf df vmax + rho 2^-G
-//  j-pass: e_b = Sw e_a + dw Sw vmax + Lf df Sw vmax + rho 2^-G
-//  k-pass: e_s = e_b + rho (the one-hot weight is exact; s rounds to an integer)
-double derived_bound(const Config& c) {
-  const auto& f = c.fmt;
-  const double vmax = (1 << f.voxel_bits) - 1;
-  const int M = c.M;
-  const double Sw = c.kernel.kind == KernelKind::lagrange3 ? 1.25 : 1.0;
-  const double Lf = c.kernel.kind == KernelKind::nearest ? 0.0 : 1.0;
-  const double df = 2 * std::ldexp(1.0, -f.phase_bits);
-  const double dw = (2 * M - 1) * std::ldexp(1.0, -(f.weight_frac_bits + 1));
-  const double rho = f.rounding == Rounding::nearest ? 0.5 : 1.0;
-  const double ea = dw * vmax + Lf * df * vmax + rho * std::ldexp(1.0, -f.guard_bits);
-  const double eb = Sw * ea + dw * Sw * vmax + Lf * df * Sw * vmax + rho * std::ldexp(1.0, -f.guard_bits);
-  return eb + rho;
-}
+// The bound of golden/fixed_error.h (sample_bound), derived from the format and the data's
+// range and step, on golden-fixed's sample against the exact model of its own schedule.
+double derived_bound(const Prepared& p) { return sample_bound(p.fz, p.cfg.kernel, p.cfg.fmt, data_stats(p.volume)).s; }
 
 struct Outcome {
-  double max_err = 0, bound = 0;
+  double max_err = 0, bound = 0;  // against the exact model (golden/fixed_error.h)
+  double max_err_ray = 0;         // against the ray's own exact sample (exact_sample)
   size_t samples = 0, slot_changes = 0;
 };
 
@@ -82,17 +65,19 @@ Outcome run(const std::string& kernel, bool persp, const std::vector<std::string
   Collect c;
   shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, &c);
   Outcome o;
-  o.bound = derived_bound(p.cfg);
+  o.bound = derived_bound(p);
   o.samples = c.v.size();
   const double vmax = (1 << p.cfg.fmt.voxel_bits) - 1;
+  ExactModel model(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt);
   for (const auto& s : c.v) {
+    o.max_err = std::max(o.max_err, std::fabs(s.s - std::clamp(model.sample(s.i, s.j, s.k), 0.0, vmax)));
     int si, sj;
     const double e = std::clamp(exact_sample(p, s.u, s.w, s.k, &si, &sj), 0.0, vmax);
     if (si != s.i || sj != s.j) {  // the DDA put the ray in the neighbouring cell (at a cell edge)
       ++o.slot_changes;
       if (p.cfg.kernel.kind == KernelKind::nearest) continue;  // nearest jumps there by design
     }
-    o.max_err = std::max(o.max_err, std::fabs(s.s - e));
+    o.max_err_ray = std::max(o.max_err_ray, std::fabs(s.s - e));
   }
   return o;
 }
@@ -116,10 +101,17 @@ TEST(FixedAgainstExact, EverySampleStaysInsideTheBoundDerivedFromItsFormat) {
       for (bool persp : {false, true}) {
         const Outcome o = run(k, persp, fmt);
         std::cout << name << " " << k << (persp ? " perspective" : " parallel") << ": " << o.samples
-                  << " samples, max error " << o.max_err << " (bound " << o.bound << "), " << o.slot_changes
+                  << " samples, max error " << o.max_err << " (bound " << o.bound << ", " << o.bound / o.max_err
+                  << "x), against the ray's own sample " << o.max_err_ray << ", " << o.slot_changes
                   << " at a cell edge\n";
         ASSERT_GT(o.samples, 1000u);
         EXPECT_LE(o.max_err, o.bound) << name << " " << k;
+        // and tight: on these smooth blobs within a factor 4 of the measured error (1.07-3.6 here;
+        // the bound it replaced, sum |w| vmax-based, was 10.6x for default lagrange3: 7.1 against 0.67)
+        if (std::string(k) != "nearest") EXPECT_LT(o.bound, 4 * o.max_err) << name << " " << k;
+        // and the ray's own exact sample (golden-float's for these kernels) differs from the
+        // model's only by the DDA's cell-edge choice: within the bound plus its extrapolation
+        EXPECT_LE(o.max_err_ray, o.bound + 0.01) << name << " " << k;
         EXPECT_LT(o.slot_changes, o.samples / 500 + 1) << name << " " << k;  // only at cell edges
       }
 }
@@ -144,7 +136,7 @@ TEST(FixedAgainstExact, SixteenBitVoxelsKeepTheirRange) {
     int si, sj;
     max_err = std::max(max_err, std::fabs(s.s - std::clamp(exact_sample(p, s.u, s.w, s.k, &si, &sj), 0.0, 65535.0)));
   }
-  EXPECT_LE(max_err, derived_bound(p.cfg));
+  EXPECT_LE(max_err, derived_bound(p));
   EXPECT_GT(max_err, 0.0);
 }
 
