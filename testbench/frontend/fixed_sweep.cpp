@@ -263,14 +263,6 @@ std::vector<json> run_all(size_t n, int threads, const std::string& what, F&& jo
   return out;
 }
 
-double min_psnr(const std::vector<json>& rows) {
-  double m = INFINITY;
-  for (const auto& r : rows) {
-    const auto& v = r["vs_float"]["final"]["psnr_db"];
-    m = std::min(m, v.is_null() ? INFINITY : v.get<double>());
-  }
-  return m;
-}
 
 std::string fmt_num(double x, int prec = 3) {
   if (!std::isfinite(x)) return "inf";
@@ -473,7 +465,8 @@ int cmd_fixed_sweep(const FixedSweepArgs& a, const std::string& cmdline) {
         "sample error |s - s*| in voxel levels; the compositing error, golden-fixed's base plane against its own samples "
         "composited exactly (premultiplied RGBA); the end-to-end error, against the exact model's base plane; each beside "
         "its bound (the largest over the scenes; bound/err: the tightest scene's ratio); and against golden-float, the "
-        "worst scene's final-image PSNR (RGBA, peak 1).\n\n";
+        "worst scene's final-image PSNR (RGBA, peak 1). The plots, PARAM.png, are written beside this file (with --no-plot, "
+        "not).\n\n";
   uint64_t violations = 0;
   json jparams = json::object();
   for (const auto& P : params()) {
@@ -548,31 +541,58 @@ int cmd_fixed_sweep(const FixedSweepArgs& a, const std::string& cmdline) {
                                  std::max(l.p.fz.base_w, l.p.fz.base_h), l.p.cfg.border);
       return format_cost(c);
     };
+    // each scene's requirement: the target, or where the default format itself is within 1 dB of
+    // it or below (the slot rule's own deviation, fig11c's box), no more than 1 dB below the default
+    std::vector<double> def_psnr(L.size(), INFINITY);
+    for (const auto& r : res)
+      if (r["param"] == "weight_frac_bits" && r["value"] == def.weight_frac_bits)
+        for (size_t s = 0; s < L.size(); ++s)
+          if (r["scene"] == L[s].s.name) {
+            const auto& ps = r["vs_float"]["final"]["psnr_db"];
+            def_psnr[s] = ps.is_null() ? INFINITY : ps.get<double>();
+          }
+    auto psnr_of = [](const json& r) {
+      const auto& ps = r["vs_float"]["final"]["psnr_db"];
+      return ps.is_null() ? INFINITY : ps.get<double>();
+    };
     md << "## The smallest formats\n\nSearched one parameter at a time from the default (the smallest value of its "
-          "sweep whose worst scene keeps the final image's PSNR against golden-float at the target; rounding: "
-          "truncation if it does), then confirmed together; if the combination misses, the parameter whose next "
-          "value gains the most dB per bit of cost goes up one value, until it holds. Cost: "
-          "format_cost (fixed_sweep.h) of " << L[0].s.name << "'s core (N_p " << L[0].p.cfg.Np << ", M "
-       << L[0].p.cfg.M << ", V " << L[0].p.cfg.V << ").\n\n";
+          "sweep that keeps every scene's final-image PSNR against golden-float at its requirement; rounding: "
+          "truncation if it does), then confirmed together; while the combination misses, the parameter whose next "
+          "value gains the scene that misses most the most dB per bit of cost goes up one value. A scene's requirement is the "
+          "target, or, where the default format itself is within 1 dB of the target or below it, 1 dB below the "
+          "default's PSNR (the slot rule's deviation, not the format's: the widest formats do not raise it). "
+          "Cost: format_cost (fixed_sweep.h) of " << L[0].s.name << "'s core (N_p " << L[0].p.cfg.Np << ", M "
+       << L[0].p.cfg.M << ", V " << L[0].p.cfg.V << ").\n\nThe default format's final-image PSNR per scene:";
+    for (size_t s = 0; s < L.size(); ++s) md << (s ? "," : "") << " " << L[s].s.name << " " << fmt_num(def_psnr[s], 4) << " dB";
+    md << ".\n\n";
     for (double target : {50.0, 40.0}) {
+      std::vector<double> req(L.size());
+      for (size_t s = 0; s < L.size(); ++s) req[s] = def_psnr[s] < target + 1 ? std::min(target, def_psnr[s] - 1) : target;
+      // the smallest margin over the scenes of a set of rows (one per scene)
+      auto margin = [&](const std::vector<json>& rows) {
+        double m = INFINITY;
+        for (size_t s = 0; s < L.size(); ++s)
+          for (const auto& r : rows)
+            if (r["scene"] == L[s].s.name) m = std::min(m, psnr_of(r) - req[s]);
+        return rows.size() == L.size() ? m : -INFINITY;
+      };
+      auto sweep_rows = [&](const std::string& key, int v) {
+        std::vector<json> rows;
+        for (const auto& r : res)
+          if (r["param"] == key && r["value"] == v) rows.push_back(r);
+        return rows;
+      };
       Formats f = def;
       std::map<std::string, size_t> idx;  // each parameter's value index
       for (const auto& P : params()) {
-        auto passes = [&](int v) {
-          std::vector<json> rows;
-          for (const auto& r : res)
-            if (r["param"] == P.key && r["value"] == v) rows.push_back(r);
-          return rows.size() == L.size() && min_psnr(rows) >= target;
-        };
-        // the default's index, then the smallest passing value (rounding: truncation if it passes)
-        size_t best = 0;
+        size_t best = 0;  // the default's index, then the smallest passing value
         for (size_t i = 0; i < P.values.size(); ++i)
           if (P.values[i] == get_param(def, P.key)) best = i;
         if (P.key == "rounding") {
-          if (passes(1)) best = 1;
+          if (margin(sweep_rows(P.key, 1)) >= 0) best = 1;
         } else {
           for (size_t i = 0; i < P.values.size(); ++i)
-            if (passes(P.values[i])) {
+            if (margin(sweep_rows(P.key, P.values[i])) >= 0) {
               best = i;
               break;
             }
@@ -583,40 +603,60 @@ int cmd_fixed_sweep(const FixedSweepArgs& a, const std::string& cmdline) {
       std::string why;
       std::vector<json> rows;
       std::vector<std::string> steps;
-      for (int iter = 0; iter < 40; ++iter) {
+      for (int iter = 0; iter < 60; ++iter) {
         if (!valid(f, &why)) {
           steps.push_back("invalid (" + why + ")");
           break;
         }
         rows = eval(f);
-        const double m = min_psnr(rows);
-        steps.push_back(formats_line(f) + ": worst " + fmt_num(m, 4) + " dB");
-        if (m >= target) break;
-        // one parameter up one value: the largest gain per bit
-        double best_gain = -INFINITY;
-        std::string best_key;
+        for (size_t s = 0; s < rows.size(); ++s) rows[s]["scene"] = L[s].s.name;
+        const double m = margin(rows);
+        steps.push_back(formats_line(f) + ": margin " + fmt_num(m, 3) + " dB");
+        if (m >= 0) break;
+        // up one value: the parameter whose next value gains the scene that misses most the most dB
+        // per bit of cost (each candidate run on that scene; rounding back to nearest costs no bit)
+        size_t ws = 0;
+        for (size_t s = 0; s < L.size(); ++s)
+          if (psnr_of(rows[s]) - req[s] < psnr_of(rows[ws]) - req[ws]) ws = s;
+        std::vector<std::pair<std::string, Formats>> cands;
         for (const auto& P : params()) {
           const size_t i = idx[P.key];
-          if (P.key == "rounding" || i + 1 >= P.values.size()) continue;
           Formats g = f;
-          set_param(g, P.key, P.values[i + 1]);
-          if (!valid(g, &why)) continue;
-          const double gain = min_psnr(eval(g)) - m;
-          const double bits = double(cost_of(g).total()) - double(cost_of(f).total());
+          if (P.key == "rounding") {
+            if (f.rounding != Rounding::truncate) continue;
+            g.rounding = Rounding::nearest;
+          } else {
+            if (i + 1 >= P.values.size()) continue;
+            set_param(g, P.key, P.values[i + 1]);
+          }
+          if (valid(g, &why)) cands.push_back({P.key, g});
+        }
+        const std::vector<json> tried = run_all(cands.size(), a.threads, "candidates",
+                                                [&](size_t c) { return run_one(L[ws], formats_for(L[ws], cands[c].second)); });
+        double best = -INFINITY;
+        std::string key;
+        for (size_t c = 0; c < cands.size(); ++c) {
+          const double gain = std::min(psnr_of(tried[c]), 1e3) - psnr_of(rows[ws]);
+          const double bits = double(cost_of(cands[c].second).total()) - double(cost_of(f).total());
           const double per = gain / std::max(1.0, bits);
-          if (per > best_gain) {
-            best_gain = per;
-            best_key = P.key;
+          if (per > best) {
+            best = per;
+            key = cands[c].first;
           }
         }
-        if (best_key.empty()) break;
-        idx[best_key] += 1;
+        if (key == "rounding") {
+          f.rounding = Rounding::nearest;
+          idx["rounding"] = 0;
+          continue;
+        }
+        if (key.empty()) break;
+        idx[key] += 1;
         for (const auto& P : params())
-          if (P.key == best_key) set_param(f, P.key, P.values[idx[best_key]]);
+          if (P.key == key) set_param(f, P.key, P.values[idx[key]]);
       }
       const FormatCost c0 = cost_of(def), c1 = cost_of(f);
       const std::string name = target == 50.0 ? "min50db" : "min40db";
-      md << "### " << name << ": worst final PSNR >= " << target << " dB\n\n- format: " << formats_line(f)
+      md << "### " << name << ": final PSNR >= " << target << " dB (each scene's requirement)\n\n- format: " << formats_line(f)
          << "\n- keys: `" << formats_keys(f, def) << "`\n- the search: " << steps.size() << " confirmation run(s):\n";
       for (const auto& s : steps) md << "  - " << s << "\n";
       md << "- per scene (final image against golden-float):";

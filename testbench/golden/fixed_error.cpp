@@ -55,8 +55,23 @@ SampleBound sample_bound(const Factorization& fz, const Kernel& kr, const Format
   const int M = kr.M, W = fm.weight_frac_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
   b.rho = fm.rounding == Rounding::nearest ? 0.5 : 1.0;
   b.guard_bits = fm.guard_bits;
+  // The DDA's offset error, from the host's rounded registers of each slice (e_X: |X - exact|, in
+  // units of 2^-F): T = T0 + n D is off by e_T0 + n e_D base-plane units, the offset r A by that
+  // times sigma plus r e_A (r < D), and the truncations by one unit.
   const int n_max = std::max(fz.Ni, fz.Nj) + (border ? M : 0);
-  b.dda = (1.5 + (n_max + 1) * fz.sigma_max() / 2) * std::ldexp(1.0, -F);
+  {
+    const double one = std::ldexp(1.0, F);
+    double worst = 0;
+    for (int k = 0; k < fz.Nk; ++k) {
+      const SliceDDA s = slice_dda(fz, kr, F, k);
+      const double A = fz.A(k);
+      const double eD = std::fabs(double(s.D) - one / A), eA = std::fabs(double(s.A) - one * A);
+      const double eT = std::max(std::fabs(double(s.T0i) - one * (kr.phi() - fz.Bi(k)) / A),
+                                 std::fabs(double(s.T0j) - one * (kr.phi() - fz.Bj(k)) / A));
+      worst = std::max(worst, (eT + n_max * eD) * A + eA * double(s.D) / one + 1);
+    }
+    b.dda = worst / one;
+  }
   const double unit = std::ldexp(1.0, -W), cell = std::ldexp(1.0, -P);
 
   // The slices whose sigma matters: every slice for the aa- kernels, one otherwise.

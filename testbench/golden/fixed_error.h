@@ -44,7 +44,8 @@ DataStats data_stats(const Volume& v);
 // exact inputs: with c = w_q/2^W - w (sum c = 0), |sum c x| <= min(range(x) sum |c| / 2,
 // step(x) sum_l |c_0 + ... + c_l|), maximised over every phase and every exact offset its cell
 // of 2^-P (widened by the DDA's error) holds; for the aa- kernels, over every slice's sigma.
-// The DDA's offset error: (3/2 + (n + 1) sigma_max / 2) 2^-F for slot indices up to n.
+// The DDA's offset error: from each slice's rounded registers (at most (3/2 + (n + 1) sigma_max / 2)
+// 2^-F for slot indices up to n; parallel views, whose D is exact, far less).
 struct SampleBound {
   double dda = 0;                       // the DDA's offset error, voxels
   double dev_i = 0, dev_j = 0, dev_k = 0;  // the weights' and phases' part of each pass
