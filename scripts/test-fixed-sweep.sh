@@ -84,7 +84,7 @@ done
 run render builtin:fig11a --level golden-fixed --out "$T/ov" --set format.preset=min40db --set format.weight_frac_bits=13 --set volume.size=32
 if [ "$rc" -eq 0 ] && python3 -c "
 import json,sys; j=json.load(open('$T/ov/report.json')); f=j['resolved_scene']['format']
-sys.exit(0 if f['weight_frac_bits']==13 else 1)"; then ok "an explicit key overrides the preset"; else fail "an explicit key overrides the preset"; fi
+sys.exit(0 if f['weight_frac_bits']==13 and f['alpha_bits']==10 and f['guard_bits']==0 else 1)"; then ok "an explicit key overrides the preset"; else fail "an explicit key overrides the preset"; fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

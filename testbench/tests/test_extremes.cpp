@@ -17,9 +17,11 @@ using namespace ppconv::test;
 
 namespace {
 
+// golden-fixed within its bounds at the scene's format and at the narrowest documented preset
+// (the bounds follow the format: they hold at every width).
 void golden_fixed_within_bounds(const std::string& scene, const std::vector<std::string>& sets, const std::string& what) {
-  const Prepared p = prepared(scene, sets);
-  expect_within_bounds(fixed_error(p), what);
+  expect_within_bounds(fixed_error(prepared(scene, sets)), what);
+  expect_within_bounds(fixed_error(prepared(scene, with(sets, {"format.preset=min40db"}))), what + " at min40db");
 }
 
 }  // namespace
@@ -32,6 +34,8 @@ TEST(Extremes, NearTransparentOver1024Slices) {
   ASSERT_EQ(p.cfg.V, 1024);
   const FixedError e = fixed_error(p);
   expect_within_bounds(e, "transparent-deep");
+  expect_within_bounds(fixed_error(prepared("builtin:transparent-deep", {"format.preset=min40db"})),
+                       "transparent-deep at min40db");
   // the accumulated opacity is the 1024-sample product's: 1 - (1 - alpha)^1024 is about 0.64..0.87
   double amax = 0;
   for (const auto& px : e.baseplane.px) amax = std::max(amax, double(px[3]));
@@ -71,7 +75,7 @@ TEST(Extremes, ExtremePerspectiveEightTapsAntialiasing) {
   const std::vector<std::string> sets = {"volume.size=[16,16,64]", "kernel.name=aa-tent", "view.distance=0.922"};
   const Prepared p = prepared("builtin:extreme-perspective", sets);
   ASSERT_EQ(p.cfg.M, 8) << "sigma_max " << p.fz.sigma_max();
-  expect_within_bounds(fixed_error(p), "extreme-perspective aa-tent M = 8");
+  golden_fixed_within_bounds("builtin:extreme-perspective", sets, "extreme-perspective aa-tent M = 8");
   expect_tlm_bit_exact("builtin:extreme-perspective", sets, "extreme-perspective M = 8");
   expect_cycle_bit_exact("builtin:extreme-perspective", sets, "extreme-perspective M = 8");
   // aa-box at M = 8 (sigma_max 6.47): within its bound, which is vacuous (above the voxel range)
@@ -128,7 +132,7 @@ TEST(Extremes, DeltaAtZeroAndJustBelowOne) {
     EXPECT_LT(max_exact, 1.0);
     std::cout << "delta just below 1: " << at_top << " slots at phase " << top << ", exact offsets up to " << max_exact
               << "\n";
-    expect_within_bounds(fixed_error(p), "delta just below 1");
+    golden_fixed_within_bounds("builtin:sphere256", sets, "delta just below 1");
     expect_tlm_bit_exact("builtin:sphere256", sets, "delta just below 1");
     expect_cycle_bit_exact("builtin:sphere256", sets, "delta just below 1");
   }
@@ -141,6 +145,7 @@ TEST(Extremes, SaturatedVoxelsWithLagrange3Overshoot) {
   const Prepared p = prepared("builtin:saturated", {});
   const FixedError e = fixed_error(p);
   expect_within_bounds(e, "saturated");
+  expect_within_bounds(fixed_error(prepared("builtin:saturated", {"format.preset=min40db"})), "saturated at min40db");
   EXPECT_GT(e.exact_max, 255.5) << "the overshoot is there";
   std::cout << "saturated: the exact model's samples reach " << e.exact_max << "\n";
   expect_tlm_bit_exact("builtin:saturated", {}, "saturated");
@@ -152,7 +157,7 @@ TEST(Extremes, VEqualsNp) {
                                          "hardware.pipelines=8", "view.image=[32,32]"};
   const Prepared p = prepared("builtin:sphere256", sets);
   ASSERT_EQ(p.cfg.V, p.cfg.Np);
-  expect_within_bounds(fixed_error(p), "V = N_p = 8");
+  golden_fixed_within_bounds("builtin:sphere256", sets, "V = N_p = 8");
   expect_tlm_bit_exact("builtin:sphere256", sets, "V = N_p = 8");
   expect_cycle_bit_exact("builtin:sphere256", sets, "V = N_p = 8");
 }
@@ -163,7 +168,7 @@ TEST(Extremes, OnePipeline) {
                                          "view.image=[48,48]"};
   const Prepared p = prepared("builtin:sphere256", sets);
   ASSERT_EQ(p.cfg.Np, 1);
-  expect_within_bounds(fixed_error(p), "N_p = 1");
+  golden_fixed_within_bounds("builtin:sphere256", sets, "N_p = 1");
   expect_tlm_bit_exact("builtin:sphere256", sets, "N_p = 1");
   expect_cycle_bit_exact("builtin:sphere256", sets, "N_p = 1");
 }
@@ -179,5 +184,46 @@ TEST(Extremes, V1024AcrossTheSlots) {
   const FixedError e = fixed_error(p);
   expect_within_bounds(e, "V = 1024 across");
   EXPECT_LT(e.sb.dda, std::ldexp(1.0, -p.cfg.fmt.phase_bits)) << "the auto rule keeps the DDA below one phase step";
+  expect_within_bounds(fixed_error(prepared("builtin:transparent-deep", with(sets, {"format.preset=min40db"}))),
+                       "V = 1024 across at min40db");
   expect_tlm_bit_exact("builtin:transparent-deep", sets, "V = 1024 across");
+}
+
+// The documented minimum formats hold their promise on the scene that limits them, and narrowing
+// one key below the minimum breaks it: min40db on fig11d (40.5 dB; one bit less of alpha, colour or
+// LUT entries falls under 40), min50db on fig11e (50.04 dB; one bit less of alpha, colour, LUT
+// entries, LUT index or weights falls under 50). (Not every key binds in the combination: one
+// phase bit less leaves fig11d at 40.5 dB.)
+namespace {
+double final_psnr_vs_float(const std::string& scene, const std::vector<std::string>& sets) {
+  const Prepared p = prepared(scene, sets);
+  const RenderRun r = render_level(p, "golden-fixed", true, 2);
+  return r.vs_float->psnr_db;
+}
+}  // namespace
+
+TEST(Extremes, NarrowingBelowTheDocumentedMinimumFails) {
+  struct Case {
+    const char* preset;
+    const char* scene;
+    double target;
+    std::vector<std::string> narrower;
+  };
+  const Case cases[] = {
+      {"min40db", "builtin:fig11d", 40, {"format.alpha_bits=9", "format.color_bits=8", "format.lut_bits=7"}},
+      {"min50db", "builtin:fig11e", 50,
+       {"format.alpha_bits=10", "format.color_bits=10", "format.lut_bits=7", "format.lut_index_bits=6",
+        "format.weight_frac_bits=5"}},
+  };
+  for (const auto& c : cases) {
+    const std::string preset = std::string("format.preset=") + c.preset;
+    const double at = final_psnr_vs_float(c.scene, {preset});
+    std::cout << c.preset << " on " << c.scene << ": " << at << " dB\n";
+    EXPECT_GE(at, c.target) << c.preset << " on " << c.scene;
+    for (const auto& n : c.narrower) {
+      const double below = final_psnr_vs_float(c.scene, {preset, n});
+      std::cout << "  with " << n << ": " << below << " dB\n";
+      EXPECT_LT(below, c.target) << c.preset << " with " << n << " still meets " << c.target << " dB";
+    }
+  }
 }
