@@ -15,6 +15,7 @@
 #include "frontend/image_io.h"
 #include "frontend/bench.h"
 #include "frontend/report.h"
+#include "frontend/fixed_sweep.h"
 #include "frontend/render.h"
 #include "frontend/report_meta.h"
 #include "frontend/table_verdict.h"
@@ -299,6 +300,8 @@ int main(int argc, char** argv) {
   auto* bench = ppconv::add_bench_subcommand(app, bench_args);
   ppconv::ReportArgs report_args;
   auto* report = ppconv::add_report_subcommand(app, report_args);
+  ppconv::FixedSweepArgs sweep_args;
+  auto* fixed_sweep = ppconv::add_fixed_sweep_subcommand(app, sweep_args);
 
   try {
     app.parse(argc, argv);
@@ -414,6 +417,11 @@ int main(int argc, char** argv) {
       std::string cmdline = "ppconv";
       for (int i = 1; i < argc; ++i) cmdline += " " + std::string(argv[i]);
       return ppconv::cmd_report(report_args, cmdline);
+    }
+    if (*fixed_sweep) {
+      std::string cmdline = "ppconv";
+      for (int i = 1; i < argc; ++i) cmdline += " " + std::string(argv[i]);
+      return ppconv::cmd_fixed_sweep(sweep_args, cmdline);
     }
     if (*rtl_configs) {
       std::printf("%s", ppconv::rtl_config_list().c_str());
