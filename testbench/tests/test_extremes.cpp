@@ -152,9 +152,10 @@ TEST(Extremes, SaturatedVoxelsWithLagrange3Overshoot) {
   expect_cycle_bit_exact("builtin:saturated", {"volume.size=32"}, "saturated 32^3");
 }
 
+// (the paper's stream: with the border slots a side of 8 streams 8 + M - 1, padded to 16)
 TEST(Extremes, VEqualsNp) {
   const std::vector<std::string> sets = {"volume.name=blobs", "volume.size=8", "kernel.name=lagrange3",
-                                         "hardware.pipelines=8", "view.image=[32,32]"};
+                                         "hardware.pipelines=8", "view.image=[32,32]", "hardware.border_slots=false"};
   const Prepared p = prepared("builtin:sphere256", sets);
   ASSERT_EQ(p.cfg.V, p.cfg.Np);
   golden_fixed_within_bounds("builtin:sphere256", sets, "V = N_p = 8");
