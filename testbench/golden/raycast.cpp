@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "golden/shearwarp.h"
+#include "support/work_meter.h"
 
 namespace ppconv {
 namespace {
@@ -65,7 +66,7 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
   };
 
   auto worker = [&](int t) {
-    for (int y = next_row++; y < height; y = next_row++)
+    for (int y = next_row++; y < height; work_done(), y = next_row++)  // (work_done: the progress line)
       for (int x = 0; x < width; ++x) {
         std::array<double, 4> sum{0, 0, 0, 0};
         for (int sy = 0; sy < ss; ++sy)
@@ -113,6 +114,7 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
         for (int ch = 0; ch < 4; ++ch) o[ch] = float(sum[ch] / (ss * ss));
       }
   };
+  WorkPhase phase("raycast", "rows", uint64_t(height));
   std::vector<std::thread> pool;
   pool.reserve(size_t(threads));
   try {

@@ -6,6 +6,7 @@
 #include "golden/composite.h"
 #include "golden/dda.h"
 #include "golden/shearwarp.h"
+#include "support/work_meter.h"
 
 namespace ppconv {
 
@@ -36,8 +37,10 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
   std::vector<int64_t> a(size_t(Nj) * size_t(si_n));  // a of every i-slot on the volume's rows
   std::vector<int> wi(size_t(si_n) * M), wj(size_t(sj_n) * M), wk(M);
 
+  WorkPhase phase("golden-fixed", "slices", uint64_t(Nk));  // (the progress line)
   for (int kp = 0; kp < Nk + ahead; ++kp) {
     if (kp < Nk) {
+      work_done();
       const int rs = kp % M;
       const SliceDDA s = slice_dda(fz, kr, F, kp);
       dda[rs] = s;

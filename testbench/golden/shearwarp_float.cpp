@@ -8,6 +8,7 @@
 
 #include "golden/shearwarp.h"
 #include "golden/skip.h"
+#include "support/work_meter.h"
 
 namespace ppconv {
 namespace {
@@ -100,7 +101,10 @@ struct Band {
   void run() {
     const int M = kr.M, off = kr.first_tap_offset();
     const int BW = fz.base_w, BH = w1 - w0;
-    if (BH <= 0) return;
+    if (BH <= 0) {
+      work_done(uint64_t(fz.Nk));  // (the progress line: this band's slices)
+      return;
+    }
     const bool one_hot = kr.interpolating();
     const int ahead = one_hot ? 0 : (M - 1 + off);  // slices of b needed past k
     const int ring_n = one_hot ? 1 : M;
@@ -278,6 +282,7 @@ struct Band {
       }
       const int k = kp - ahead;  // the slice whose samples are complete
       if (k < 0) continue;
+      work_done();
       const int sk = one_hot ? 0 : k % M;
       const AxisTaps& ct = cols[sk];
       const AxisTaps& rt = rows[sk];
@@ -406,6 +411,7 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       bands.back().w0 = w0;
       bands.back().w1 = w1;
     }
+    WorkPhase phase("golden-float", "slices", uint64_t(fz.Nk), uint64_t(threads));  // each band counts every slice
     std::vector<std::thread> pool;
     int started = 1;
     try {

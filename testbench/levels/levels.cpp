@@ -51,6 +51,7 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
   } else if (level == "tlm") {
     TlmOptions t;
     t.fault = opt.cycle.fault;
+    t.progress = opt.cycle.progress;
     r = tlm_render_run(p, t);
   } else if (level == "cycle") {
     CycleOptions c = opt.cycle;

@@ -3,8 +3,10 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "driver/driver.h"
@@ -13,6 +15,7 @@
 #include "levels/levels.h"
 #include "modules/core_timing.h"
 #include "modules/tlm_top.h"
+#include "support/progress.h"
 
 namespace ppconv {
 namespace {
@@ -95,7 +98,27 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   host.socket.bind(top.registers.socket);
   const auto t1 = std::chrono::steady_clock::now();
   try {
-    sc_core::sc_start();
+    // sc_start in steps of simulated time (each about 50 ms of wall time; the quantum is a slice),
+    // the progress line between them, as the cycle level does; whatever is left of the frame past
+    // the cycle level's bound on it runs as one sc_start, as it would without the steps
+    long bound = long(prog.writes.size()) + 2 + prog.get(PREAMBLE) + prog.read_cycles() + 64 +
+                 3L * params.M * (1 + params.k_delay_capacity + params.j_delay_capacity);
+    Progress progress("tlm", "cycles", uint64_t(bound), opt.progress);
+    const char* warn_env = std::getenv("PPCONV_WARN_AFTER_S");
+    progress.warn_if_longer_than(warn_env && *warn_env ? std::atof(warn_env) : 60.0);
+    long done = 0, chunk = 1024;
+    while (done < bound && sc_core::sc_get_status() != sc_core::SC_STOPPED) {
+      const long step = std::min(chunk, bound - done);
+      const auto c0 = std::chrono::steady_clock::now();
+      sc_core::sc_start(tm * double(step));
+      done += step;
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      if (dt < 0.025 && chunk < (1L << 24)) chunk *= 2;
+      else if (dt > 0.1 && chunk > 64) chunk /= 2;
+      progress.update(uint64_t(std::min(done, bound)));
+    }
+    progress.finish();
+    if (sc_core::sc_get_status() != sc_core::SC_STOPPED) sc_core::sc_start();
   } catch (const sc_core::sc_report& e) {
     r.failure = e.what();
   } catch (const std::exception& e) {

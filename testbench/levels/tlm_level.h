@@ -25,6 +25,7 @@ struct TlmOptions {
   // Timing only: the transactions and their annotations, no arithmetic and no load (the banks stay
   // empty); the cycle estimate is the same. (Table 4's whole frames at large V.)
   bool timing_only = false;
+  bool progress = false;  // the progress line on stderr (support/progress.h), cycles simulated
   // Words written through a bank target's debug transport after the host's load (the test that
   // the data really come from the banks).
   struct Poke {

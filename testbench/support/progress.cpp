@@ -2,8 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "support/work_meter.h"
 
 namespace ppconv {
 
@@ -18,7 +23,10 @@ std::string format_duration(double s) {
 
 Progress::Progress(std::string what, std::string unit, uint64_t total, bool enabled)
     : what_(std::move(what)), unit_(std::move(unit)), total_(total), enabled_(enabled), tty_(isatty(2) == 1),
-      t0_(std::chrono::steady_clock::now()), last_(t0_) {}
+      t0_(std::chrono::steady_clock::now()), last_(t0_) {
+  const char* a = std::getenv("PPCONV_PROGRESS_AFTER_S");  // (the tests: a short run shows its line)
+  if (a && *a) after_s_ = std::max(0.0, std::atof(a));
+}
 
 void Progress::update(uint64_t done) {
   if (!enabled_ || finished_) return;
@@ -32,7 +40,7 @@ void Progress::update(uint64_t done) {
                    what_.c_str(), format_duration(left).c_str(), (unsigned long long)total_, unit_.c_str(),
                    double(done) / el, unit_.c_str());
   }
-  if (el < 2.0) return;
+  if (el < after_s_) return;
   const double since = std::chrono::duration<double>(now - last_).count();
   if (printed_ && since < (tty_ ? 0.5 : 10.0)) return;
   last_ = now;
@@ -40,10 +48,10 @@ void Progress::update(uint64_t done) {
   char line[256];
   if (total_ > 0) {
     const double left = rate > 0 ? double(total_ > done ? total_ - done : 0) / rate : -1;
-    std::snprintf(line, sizeof line, "ppconv: %s: %llu of at most %llu %s (%.0f%%), %.3g %s/s, %s elapsed, at most %s left",
-                  what_.c_str(), (unsigned long long)done, (unsigned long long)total_, unit_.c_str(),
+    std::snprintf(line, sizeof line, "ppconv: %s: %llu of %s%llu %s (%.0f%%), %.3g %s/s, %s elapsed, %s%s left",
+                  what_.c_str(), (unsigned long long)done, exact_ ? "" : "at most ", (unsigned long long)total_, unit_.c_str(),
                   100.0 * double(done) / double(total_), rate, unit_.c_str(), format_duration(el).c_str(),
-                  format_duration(left).c_str());
+                  exact_ ? "about " : "at most ", format_duration(left).c_str());
   } else {
     std::snprintf(line, sizeof line, "ppconv: %s: %llu %s, %.3g %s/s, %s elapsed", what_.c_str(),
                   (unsigned long long)done, unit_.c_str(), rate, unit_.c_str(), format_duration(el).c_str());
@@ -61,6 +69,45 @@ void Progress::finish() {
     std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
+}
+
+ProgressWatch::ProgressWatch(bool enabled) {
+  if (enabled) thread_ = std::thread([this] { run(); });
+}
+
+ProgressWatch::~ProgressWatch() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void ProgressWatch::run() {
+  WorkMeter& w = work_meter();
+  uint64_t seen = w.generation.load();
+  std::unique_ptr<Progress> p;
+  WorkMeter::Snapshot phase;
+  std::unique_lock<std::mutex> lock(m_);
+  for (;;) {
+    cv_.wait_for(lock, std::chrono::milliseconds(25), [this] { return stop_; });
+    if (stop_) break;
+    if (w.generation.load() != seen) {  // a phase began or ended
+      if (p) p->finish();
+      p.reset();
+      phase = w.snapshot();
+      seen = phase.generation;
+      if (!phase.what.empty() && phase.total > 0) {
+        p = std::make_unique<Progress>(phase.what, phase.unit, phase.total, true);
+        p->exact_total();
+        p->started_at(phase.start);
+      }
+    }
+    if (p) p->update(std::min(phase.total, w.count.load(std::memory_order_relaxed) / phase.per_unit));
+  }
+  if (p) p->finish();
 }
 
 }  // namespace ppconv
