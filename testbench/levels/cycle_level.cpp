@@ -288,20 +288,32 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     // paper's registers (W0-D, W<s>-c, the folding selectors), then the ports
     const std::string c = std::string(sys.core.name()) + ".rtl.ppconv_core.";
     std::vector<WaveGroup> groups{{"core", {c + "clk_i", c + "rst_ni", c + "frame_start_i", c + "frame_done_o"}}};
+    // The element words are 64 bits wide in the Verilog (sign-extended values): the save file shows
+    // each register at its own width and signedness, as rtl/ppconv_core.v sizes it: W0-D the tap's
+    // value (B + 1 bits in the i-group, STAGE_W in the j- and k-groups), W<s>-c the partial sum
+    // (SUM_W = max(STAGE_W, B + 1) + WEIGHT_W + clog2(M + 1) + 2; 64 in the tables' mode).
+    WaveShows show;
+    int clog2 = 0;
+    while ((1 << clog2) < params.M + 1) ++clog2;
+    const int tap_i = params.voxel_bits + 1, tap_jk = params.stage_bits;
+    const int sum_w = opt.table.on ? 64 : std::max(tap_jk, tap_i) + params.weight_bits + clog2 + 2;
     for (int n = 0; n < params.Np; ++n)
       for (const char* g : {"i_group", "j_group", "k_group"}) {
         const std::string b = c + "pipe[" + std::to_string(n) + "]." + g + ".";
         WaveGroup w{"pipe[" + std::to_string(n) + "]." + g, {b + "W0_D", b + "W0_c_v_q"}};
+        show[b + "W0_D"] = {opt.table.on ? 64 : std::string(g) == "i_group" ? tap_i : tap_jk, true};
+        show[b + "W0_c_v_q"] = {sum_w, true};
         for (int st = 1; st < params.M; ++st) {
           const std::string sb = b + "stage[" + std::to_string(st) + "].";
           w.signals.push_back(sb + "W_sel");
           w.signals.push_back(sb + "W_c_v_q");
+          show[sb + "W_c_v_q"] = {sum_w, true};
         }
         groups.push_back(std::move(w));
       }
     groups.push_back({"ports", {c + "bank_req_o", c + "bank_rdata_i", c + "smp_o", c + "bp_rreq_o", c + "bp_wreq_o"}});
     r.gtkw = std::filesystem::path(opt.waves.path).replace_extension(".gtkw").string();
-    write_gtkw(r.gtkw, opt.waves.path, groups);
+    write_gtkw(r.gtkw, opt.waves.path, groups, show);
   }
   if (rtl.config && !opt.coverage.empty() && !rtl_coverage_write(opt.coverage))
     throw std::logic_error("the coverage of " + std::string(rtl.config->name) + " could not be written");

@@ -541,6 +541,7 @@ namespace {
 struct GtkSig {
   WaveWriter::Kind kind;
   std::string gtk;  // GTKWave's name
+  int bits = 0;     // the dumped width (0: unknown)
 };
 using DeclMap = std::unordered_map<std::string, GtkSig>;
 
@@ -597,7 +598,7 @@ bool read_fst_decls(const std::string& path, DeclMap& out) {
           else
             gtk += "[" + std::to_string(h->u.var.length - 1) + ":0]";
         }
-        out[name + leaf] = {kind, gtk};
+        out[name + leaf] = {kind, gtk, int(h->u.var.length)};
         break;
       }
       default:
@@ -660,7 +661,7 @@ bool read_vcd_decls(const std::string& path, DeclMap& out) {
         kind = WaveWriter::Kind::bit;
         gtk += range;
       }
-      out[name] = {kind, gtk};
+      out[name] = {kind, gtk, size};
     } else if (tok[0] == '$' && tok != "$end") {
       while (next() && tok != "$end") {
       }
@@ -690,8 +691,16 @@ std::string one_line(const std::string& s) {
   return r;
 }
 
+// A vector's low `bits` bits as one trace: "#{name[bits-1:0]} (i)gtk ..." where (i) counts
+// GTKWave's bit index from the vector's most significant bit ([W-1:0]: bit b is (W-1-b)).
+std::string extracted(const std::string& name, const GtkSig& sig, int bits) {
+  std::string line = "#{" + name + "[" + std::to_string(bits - 1) + ":0]}";
+  for (int b = bits - 1; b >= 0; --b) line += " (" + std::to_string(sig.bits - 1 - b) + ")" + sig.gtk;
+  return line;
+}
+
 void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
-                     const DeclMap* decls, const std::vector<WaveGroup>& groups) {
+                     const DeclMap* decls, const std::vector<WaveGroup>& groups, const WaveShows& show) {
   const fs::path g = fs::weakly_canonical(fs::absolute(gtkw_path));
   const fs::path d = fs::weakly_canonical(fs::absolute(dump_file));
   fs::path rel = d.lexically_relative(g.parent_path());
@@ -714,6 +723,15 @@ void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
       if (decls) {
         auto it = decls->find(s);
         if (it != decls->end()) info = &it->second;
+      }
+      const auto sh = show.find(s);
+      if (info && sh != show.end() && sh->second.bits > 0 && info->kind != WaveWriter::Kind::real) {
+        // the register's width and signedness where the dump is wider
+        const WaveShow& w = sh->second;
+        out += w.is_signed ? "@420\n" : w.bits == 1 ? "@28\n" : "@22\n";
+        out += (info->kind == WaveWriter::Kind::uint && info->bits > w.bits) ? extracted(s, *info, w.bits) : info->gtk;
+        out += "\n";
+        continue;
       }
       out += info ? gtk_flags(info->kind) : "@20";
       out += "\n";
@@ -743,7 +761,7 @@ void write_gtkw_impl(const std::string& gtkw_path, const std::string& dump_file,
 }  // namespace
 
 void write_gtkw(const std::string& gtkw_path, const std::string& dump_file,
-                const std::vector<WaveGroup>& groups) {
+                const std::vector<WaveGroup>& groups, const WaveShows& show) {
   DeclMap decls;
   bool have = false;
   std::error_code ec;
@@ -752,15 +770,15 @@ void write_gtkw(const std::string& gtkw_path, const std::string& dump_file,
     if (ends_with(l, ".fst")) have = read_fst_decls(dump_file, decls);
     else if (ends_with(l, ".vcd")) have = read_vcd_decls(dump_file, decls);
   }
-  write_gtkw_impl(gtkw_path, dump_file, have ? &decls : nullptr, groups);
+  write_gtkw_impl(gtkw_path, dump_file, have ? &decls : nullptr, groups, show);
 }
 
 void write_gtkw(const std::string& gtkw_path, const WaveWriter& dump,
                 const std::vector<WaveGroup>& groups) {
   DeclMap decls;
   for (const auto& d : dump.declarations())
-    decls[d.name] = {d.kind, dump.gtkwave_name(d.name)};
-  write_gtkw_impl(gtkw_path, dump.path(), &decls, groups);
+    decls[d.name] = {d.kind, dump.gtkwave_name(d.name), d.bits};
+  write_gtkw_impl(gtkw_path, dump.path(), &decls, groups, {});
 }
 
 }  // namespace ppconv

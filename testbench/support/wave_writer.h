@@ -189,8 +189,17 @@ struct WaveGroup {
   std::string name;
   std::vector<std::string> signals;
 };
+// A signal whose dump is wider than its register (Verilator dumps the Verilog core's element words
+// at 64 bits, sign-extended): the save file shows its low `bits` bits as one vector (GTKWave's
+// "#{name[bits-1:0]} (i)name[W-1:0] ..." bit extraction), in signed decimal when is_signed, else
+// hex. Keyed by the full name as in the groups; a signal not wider than `bits` only gets the format.
+struct WaveShow {
+  int bits = 0;
+  bool is_signed = false;
+};
+using WaveShows = std::unordered_map<std::string, WaveShow>;
 void write_gtkw(const std::string& gtkw_path, const std::string& dump_file,
-                const std::vector<WaveGroup>& groups);
+                const std::vector<WaveGroup>& groups, const WaveShows& show = {});
 // The same with the dump and its declarations taken from `dump` (open or closed), so it works
 // before the dump is closed; names not declared there are written as given.
 void write_gtkw(const std::string& gtkw_path, const WaveWriter& dump,

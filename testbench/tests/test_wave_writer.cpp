@@ -604,6 +604,18 @@ TEST_P(WaveFormat, GtkwNamesTheDumpRelativeAndEveryGroupAndSignal) {
   const std::string other = slurp(tmp / "other.gtkw");
   EXPECT_NE(other.find("[dumpfile] \"missing.fst\""), std::string::npos) << other;
   EXPECT_NE(other.find("@800200\n-G\n@20\ntop.x\n@1000200\n-G\n"), std::string::npos) << other;
+
+  // A register narrower than its dump (the rtl level's 64-bit element words): its low bits as one
+  // vector of GTKWave's bit extractions, (i) counted from the dump's most significant bit, in
+  // signed decimal; a signed integer already at its width only gets the format.
+  const WaveShows show = {{"top.pipe[0].wide", {14, true}}, {"top.pipe[2].i_group.acc", {8, true}}};
+  write_gtkw(tmp / "shown.gtkw", dump, {{"G", {"top.pipe[0].wide", "top.pipe[2].i_group.acc"}}}, show);
+  const std::string shown = slurp(tmp / "shown.gtkw");
+  std::string bits;
+  for (int i = 26; i <= 39; ++i) bits += " (" + std::to_string(i) + ")top.pipe[0].wide[39:0]";
+  EXPECT_NE(shown.find("@420\n#{top.pipe[0].wide[13:0]}" + bits + "\n@420\ntop.pipe[2].i_group.acc\n"),
+            std::string::npos)
+      << shown;
 }
 
 // GTKWave's own converters read what is written here (optional: needs the gtkwave package).
