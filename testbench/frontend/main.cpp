@@ -19,6 +19,7 @@
 #include "frontend/table_verdict.h"
 #include "frontend/version.h"
 #include "support/interrupt.h"
+#include "support/progress.h"
 #include "levels/rtl_select.h"
 #include "levels/vectors.h"
 #include "levels/tables.h"
@@ -103,7 +104,12 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
   if (level == "cycle" || level == "rtl") lo.cycle.on_simulate = announce;
   else announce();
   set_phase("the " + level + " render of " + scene.file);
-  const RenderRun r = render_level(p, level, lo);
+  const RenderRun r = [&] {
+    // the golden renderers' slices and rows (and golden-fixed's and golden-float's frames the
+    // checks render) on stderr past two seconds; the tlm, cycle and rtl levels print their cycles
+    ProgressWatch watch(!quiet);
+    return render_level(p, level, lo);
+  }();
   set_phase("the writing of the outputs to " + out);
   // the resolved scene records the level the run used: rerunning the report renders it again
   Scene resolved = scene;
@@ -214,8 +220,8 @@ int main(int argc, char** argv) {
   render->add_option("SCENE", scene,
                      "scene file (TOML), builtin:NAME (see `ppconv scenes`), or a report.json to rerun its run");
   render->add_option("--from-report", from_report,
-                     "rerun the run REPORT.json records (its resolved scene, level, fault and threads; --set, --level "
-                     "and --threads override them)");
+                     "rerun the run REPORT.json records (its resolved scene, level, fault, threads and waves, the dump "
+                     "into --out under its file name; --set, --level, --threads and --waves override them)");
   render->add_option("--level", level,
                      "model level: golden-float, golden-fixed, raycast, tlm, cycle, rtl (default: the scene's "
                      "render.level, golden-float)");
@@ -347,8 +353,10 @@ int main(int argc, char** argv) {
       if (scene_arg.empty()) throw ppconv::InputError("render", "SCENE", "needs SCENE (or --from-report REPORT.json)");
       ppconv::Scene sc;
       nlohmann::json meta = nlohmann::json::object();
-      if (!from_report.empty() || ppconv::is_report_path(scene_arg)) {
-        const ppconv::ReportRerun rr = ppconv::load_report(scene_arg, sets);
+      ppconv::ReportRerun rr;
+      const bool rerun = !from_report.empty() || ppconv::is_report_path(scene_arg);
+      if (rerun) {
+        rr = ppconv::load_report(scene_arg, sets);
         sc = rr.scene;
         if (fault_name.empty()) fault_name = rr.fault;
         if (threads == 0) threads = rr.threads;
@@ -358,6 +366,20 @@ int main(int argc, char** argv) {
         sc = ppconv::load_scene(scene_arg, sets);
       }
       const std::string eff_level = level.empty() ? sc.render.level : level;
+      if (rerun && waves.empty() && !rr.waves_file.empty()) {
+        // the waves of the run the report records, redone (its scope and window) into this run's
+        // --out folder under the dump's file name; --waves given here takes their place
+        if (eff_level == "cycle" || eff_level == "rtl") {
+          copt.waves.path = (std::filesystem::path(out) / rr.waves_file).string();
+          copt.waves.scopes = rr.waves_scopes;
+          if (rr.waves_window) copt.waves.first = rr.waves_first, copt.waves.last = rr.waves_last;
+          waves = copt.waves.path;
+          if (rr.waves_window) waves_window = std::to_string(rr.waves_first) + ":" + std::to_string(rr.waves_last);
+        } else if (!quiet) {
+          std::fprintf(stderr, "ppconv: the report's waves (%s) are not redone: this run is at %s, waves come from "
+                               "the cycle or rtl level\n", rr.waves_file.c_str(), eff_level.c_str());
+        }
+      }
       if (!fault_name.empty() && eff_level != "cycle" && eff_level != "tlm" && eff_level != "rtl")
         throw ppconv::InputError(fault_name, "--fault",
                                  "faults are injected into the model under test: --level cycle, tlm or rtl");
@@ -376,7 +398,15 @@ int main(int argc, char** argv) {
       if (estimate) return cmd_estimate(sc, level, estimate_json);
       meta["schema_version"] = ppconv::kReportSchemaVersion;
       meta["overrides"] = sets;
-      meta["run"] = ppconv::run_metadata(args, threads, fault_name);
+      nlohmann::json waves_meta = nullptr;  // what a rerun of this report redoes
+      if (!copt.waves.path.empty()) {
+        const bool window = copt.waves.first != 0 || copt.waves.last != UINT64_MAX;
+        waves_meta = {{"file", std::filesystem::path(copt.waves.path).filename().string()},
+                      {"path", std::filesystem::absolute(copt.waves.path).lexically_normal().string()},
+                      {"scope", copt.waves.scopes.empty() ? nlohmann::json(nullptr) : nlohmann::json(copt.waves.scopes)},
+                      {"window", window ? nlohmann::json::array({copt.waves.first, copt.waves.last}) : nlohmann::json(nullptr)}};
+      }
+      meta["run"] = ppconv::run_metadata(args, threads, fault_name, waves_meta);
       return cmd_render(sc, level, out, meta, threads, quiet, copt);
     }
     if (*vectors) {

@@ -117,7 +117,8 @@ std::string shell_join(const std::vector<std::string>& argv) {
   return out;
 }
 
-nlohmann::json run_metadata(const std::vector<std::string>& argv, int threads_asked, const std::string& fault) {
+nlohmann::json run_metadata(const std::vector<std::string>& argv, int threads_asked, const std::string& fault,
+                            const nlohmann::json& waves) {
   char host[256] = {0};
   if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
   const std::time_t now = std::time(nullptr);
@@ -138,7 +139,8 @@ nlohmann::json run_metadata(const std::vector<std::string>& argv, int threads_as
           {"cores", cores},
           {"threads_asked", threads_asked},
           {"threads", threads_asked > 0 ? threads_asked : cores},
-          {"fault", fault.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault)}};
+          {"fault", fault.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault)},
+          {"waves", waves}};
 }
 
 bool is_report_path(const std::string& scene) {
@@ -174,6 +176,31 @@ ReportRerun load_report(const std::string& path, const std::vector<std::string>&
     if (run.contains("fault") && run["fault"].is_string()) rr.fault = run["fault"].get<std::string>();
     if (run.contains("threads_asked") && run["threads_asked"].is_number_integer())
       rr.threads = run["threads_asked"].get<int>();
+    if (run.contains("waves") && !run["waves"].is_null()) {
+      const auto& w = run["waves"];
+      const auto bad = [&path](const std::string& what) { return InputError(path, "run.waves", what); };
+      if (!w.is_object() || !w.contains("file") || !w["file"].is_string()) throw bad("is not an object with a \"file\"");
+      rr.waves_file = w["file"].get<std::string>();
+      const auto ext = std::filesystem::path(rr.waves_file).extension().string();
+      if (rr.waves_file.find('/') != std::string::npos || (ext != ".fst" && ext != ".vcd"))
+        throw bad("file '" + rr.waves_file + "' is not a .fst or .vcd file name");
+      if (w.contains("scope") && !w["scope"].is_null()) {
+        if (!w["scope"].is_array()) throw bad("scope is not a list of name prefixes");
+        for (const auto& x : w["scope"]) {
+          if (!x.is_string() || x.get<std::string>().empty()) throw bad("scope holds an entry that is not a name prefix");
+          rr.waves_scopes.push_back(x.get<std::string>());
+        }
+      }
+      if (w.contains("window") && !w["window"].is_null()) {
+        const auto& win = w["window"];
+        if (!win.is_array() || win.size() != 2 || !win[0].is_number_unsigned() || !win[1].is_number_unsigned() ||
+            win[1].get<uint64_t>() < win[0].get<uint64_t>())
+          throw bad("window is not [FIRST, LAST] cycles with FIRST <= LAST");
+        rr.waves_window = true;
+        rr.waves_first = win[0].get<uint64_t>();
+        rr.waves_last = win[1].get<uint64_t>();
+      }
+    }
   }
   return rr;
 }

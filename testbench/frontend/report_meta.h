@@ -23,7 +23,10 @@ std::string scene_to_toml(const Scene& s);
 
 // The run's circumstances: command line (argv, and one shell-quoted string), ppconv's version and
 // commit, UTC date, host name, the cores, the threads asked for and used.
-nlohmann::json run_metadata(const std::vector<std::string>& argv, int threads_asked, const std::string& fault);
+// `waves`: the run's waves options ({"file", "path", "scope", "window"}, null for none), which a
+// rerun redoes.
+nlohmann::json run_metadata(const std::vector<std::string>& argv, int threads_asked, const std::string& fault,
+                            const nlohmann::json& waves = nullptr);
 std::string shell_join(const std::vector<std::string>& argv);
 
 // True when SCENE names a report (a .json file) rather than a TOML scene.
@@ -36,6 +39,12 @@ struct ReportRerun {
   std::string level;
   std::string fault;  // "" for none
   int threads = 0;
+  // The waves the run dumped: the dump's file name (a rerun writes it into its own --out folder),
+  // the scope prefixes and the window of cycles; file "" for none.
+  std::string waves_file;
+  std::vector<std::string> waves_scopes;
+  bool waves_window = false;
+  uint64_t waves_first = 0, waves_last = 0;
 };
 ReportRerun load_report(const std::string& path, const std::vector<std::string>& overrides = {});
 
