@@ -13,6 +13,7 @@
 #include "levels/cycle_level.h"
 #include "levels/host.h"
 #include "levels/rtl_select.h"
+#include "levels/vector_folder.h"
 #include "modules/rtl/rtl_configs.h"
 #include "modules/system.h"
 #include "support/atomic_file.h"
@@ -177,15 +178,6 @@ nlohmann::json write_vectors(const Prepared& p, const std::string& dir) {
 
 namespace {
 
-std::vector<std::string> read_lines(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  if (!in) throw InputError(f.string(), "vectors", "cannot be read");
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty()) v.push_back(l);
-  return v;
-}
-
 class Player : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk{"clk"};
@@ -233,41 +225,36 @@ class Player : public sc_core::sc_module {
 }  // namespace
 
 std::string check_vectors(const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path d(dir);
-  const auto params_line = read_lines(d / "params.txt");
-  const auto meta = read_lines(d / "meta.txt");
-  auto get = [&](const std::string& key) -> std::string {
-    for (const auto& l : meta)
-      if (l.rfind(key + " ", 0) == 0) return l.substr(key.size() + 1);
-    throw InputError((d / "meta.txt").string(), key, "missing");
-  };
+  // every file and field checked before anything is elaborated (levels/vector_folder.h)
+  VectorFolder v = read_vector_folder(dir);
+  const std::filesystem::path d(dir);
   const RtlConfig* cfg = nullptr;
   CoreParams params;
   for (const auto& c : rtl_configs()) {
-    if (params_line.empty() || c.gparams != params_line.front()) continue;
+    if (c.gparams != v.params) continue;
     cfg = &c;
     params = derive_core_params(rtl_request(c));
   }
   if (!cfg)
     throw InputError((d / "params.txt").string(), "params",
                      "no verilated configuration has these parameters (ppconv rtl-configs lists the built ones)");
-  auto stim = read_lines(d / "stimulus.hex");
-  auto expect = read_lines(d / "expected.hex");
-  if (stim.empty() || stim.size() != expect.size())
-    throw InputError((d / "expected.hex").string(), "cycles", "stimulus.hex and expected.hex differ in length");
-  const size_t words = std::stoul(get("bank_words"));
+  if (v.banks != params.Np)
+    throw InputError((d / "meta.txt").string(), "banks",
+                     std::to_string(v.banks) + " banks; configuration " + cfg->name + " has N_p = " + std::to_string(params.Np));
+  const size_t words = v.bank_words;
+  for (int n = 0; n < v.banks; ++n)
+    for (size_t i = 0; i < words; ++i)
+      if (v.bank_data[size_t(n)][i] >> params.voxel_bits)
+        throw InputError((d / ("bank" + std::to_string(n) + ".hex")).string(), "line " + std::to_string(i + 1),
+                         "exceeds the configuration's " + std::to_string(params.voxel_bits) + "-bit voxels");
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   sc_core::sc_clock clk("clk", sc_core::sc_time(8, sc_core::SC_NS));
-  System sys("top", params, words, std::stoul(get("base_words")), CoreOptions{}, cfg->make);
+  System sys("top", params, words, v.base_words, CoreOptions{}, cfg->make);
   sys.clk_i(clk);
-  for (size_t n = 0; n < sys.bank.size(); ++n) {
-    const auto lines = read_lines(d / ("bank" + std::to_string(n) + ".hex"));
-    if (lines.size() != words) throw InputError((d / ("bank" + std::to_string(n) + ".hex")).string(), "bank_words", "wrong length");
-    for (size_t i = 0; i < words; ++i) sys.bank[n].word(i) = uint16_t(std::stoul(lines[i], nullptr, 16));
-  }
-  sys.baseplane.clear(std::stoi(get("base_w")), std::stoi(get("base_h")));
-  Player player("player", sys, std::move(stim), std::move(expect));
+  for (size_t n = 0; n < sys.bank.size(); ++n)
+    for (size_t i = 0; i < words; ++i) sys.bank[n].word(i) = v.bank_data[n][i];
+  sys.baseplane.clear(v.base_w, v.base_h);
+  Player player("player", sys, std::move(v.stimulus), std::move(v.expected));
   player.clk(clk);
   sc_core::sc_start();
   return player.mismatch;
