@@ -7,24 +7,9 @@
 # has an rtl row with the cycle level's cycle count, cross-checked. Checks values, never times.
 # Usage: scripts/test-bench.sh PATH-TO-PPCONV
 set -u
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
-  exit 2
-fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-bench.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
+. "$(dirname "$0")/test-lib.sh"
+test_init bench "$@"
 
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
-rc=0
-run() {
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
-  rc=$?
-}
 # expect_bad NAME NEEDLE1 NEEDLE2 -- ARGS: exit 2, one line on stderr with both needles, no rows run
 expect_bad() {
   local name=$1 n1=$2 n2=$3
@@ -87,5 +72,4 @@ else
   echo "skip the rtl row (this build has no np4_m3_v256 configuration)"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+test_summary

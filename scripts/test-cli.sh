@@ -8,44 +8,8 @@
 # Prints one line per check (ok / FAIL) and ends with "N passed, M failed".
 set -u
 
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
-  exit 2
-fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-command -v python3 >/dev/null || { echo "test-cli.sh: python3 is required" >&2; exit 2; }
-
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-cli.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
-
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
-check() {  # check NAME COMMAND...: ok if the command succeeds
-  local name=$1
-  shift
-  if "$@"; then ok "$name"; else fail "$name"; fi
-}
-
-# Runs ppconv ARGS with stdout and stderr captured in $T/out.txt and $T/err.txt; sets rc.
-rc=0
-run() {
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
-  rc=$?
-}
-
-# True when FILE holds exactly one non-empty, newline-terminated line.
-one_line() {
-  local f=$1
-  [ "$(wc -l <"$f")" -eq 1 ] && [ "$(awk 'END { print NR }' "$f")" -eq 1 ] && [ -n "$(tr -d '\n' <"$f")" ]
-}
-
-# True when DIR is absent or empty (hidden files count).
-absent_or_empty() {
-  [ ! -e "$1" ] || { [ -d "$1" ] && [ -z "$(ls -A "$1")" ]; }
-}
+. "$(dirname "$0")/test-lib.sh"
+test_init cli "$@"
 
 # expect_bad NAME OUTDIR NEEDLE... -- ARGS...
 # Runs `ppconv ARGS`; checks exit 2, one line on stderr containing every NEEDLE (fixed
@@ -80,33 +44,6 @@ expect_bad() {
   else
     fail "$name: no output left in $(basename "$outdir")" "found: $(ls -A "$outdir" | tr '\n' ' ')"
   fi
-}
-
-# json_checks FILE CHECKS: CHECKS holds lines "NAME | PYTHON-EXPRESSION" on the parsed JSON j;
-# one ok / FAIL line per check (one python3 run for all of them: python3 starts slowly).
-PYCHECK='
-import json, sys
-path, checks = sys.argv[1], [l.split(" | ", 1) for l in sys.argv[2].splitlines() if l.strip()]
-try:
-    with open(path) as f:
-        j = json.load(f)
-except Exception as e:
-    for name, _ in checks:
-        print("FAIL\t%s\t%s does not parse as JSON: %s" % (name, path, e))
-    sys.exit(0)
-for name, expr in checks:
-    try:
-        good = bool(eval(expr, {"j": j}))
-        why = "false: " + expr
-    except Exception as e:
-        good, why = False, "%s: %s" % (type(e).__name__, e)
-    print("ok\t%s" % name if good else "FAIL\t%s\t%s" % (name, why))
-'
-json_checks() {
-  local status name why
-  while IFS=$'\t' read -r status name why; do
-    if [ "$status" = ok ]; then ok "$name"; else fail "$name" "$why"; fi
-  done < <(python3 -c "$PYCHECK" "$1" "$2")
 }
 
 # ------------------------------------------------------------------------------ scene files
@@ -404,5 +341,4 @@ run table 3 --V 10 --Np 4
 check "table 3 with N_p not dividing V exits 2" test "$rc" -eq 2
 check "table 3 with N_p not dividing V: one line" one_line "$T/err.txt"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+test_summary

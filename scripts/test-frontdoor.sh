@@ -6,34 +6,8 @@
 # Prints one line per check (ok / FAIL) and ends with "N passed, M failed".
 set -u
 
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
-  exit 2
-fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-SRC=$(cd "$(dirname "$0")/.." && pwd)
-command -v python3 >/dev/null || { echo "test-frontdoor.sh: python3 is required" >&2; exit 2; }
-
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-frontdoor.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
-
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
-check() {  # check NAME COMMAND...: ok if the command succeeds
-  local name=$1
-  shift
-  if "$@"; then ok "$name"; else fail "$name"; fi
-}
-rc=0
-run() {  # ppconv ARGS, stdout and stderr in $T/out.txt, $T/err.txt; sets rc
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
-  rc=$?
-}
-one_line() { [ "$(wc -l <"$1")" -eq 1 ] && [ -n "$(tr -d '\n' <"$1")" ]; }
-absent_or_empty() { [ ! -e "$1" ] || { [ -d "$1" ] && [ -z "$(ls -A "$1")" ]; }; }
+. "$(dirname "$0")/test-lib.sh"
+test_init frontdoor "$@"
 
 # expect_bad NAME OUTDIR NEEDLE... -- ARGS...: exit 2, one line on stderr holding every NEEDLE,
 # nothing on stdout, OUTDIR absent or empty ("" for none).
@@ -56,30 +30,6 @@ expect_bad() {
   if absent_or_empty "$outdir"; then ok "$name: no output"; else fail "$name: no output" "found: $(ls -A "$outdir" | tr '\n' ' ')"; fi
 }
 
-PYCHECK='
-import json, sys
-path, checks = sys.argv[1], [l.split(" | ", 1) for l in sys.argv[2].splitlines() if l.strip()]
-try:
-    with open(path) as f:
-        j = json.load(f)
-except Exception as e:
-    for name, _ in checks:
-        print("FAIL\t%s\t%s does not parse as JSON: %s" % (name, path, e))
-    sys.exit(0)
-for name, expr in checks:
-    try:
-        good = bool(eval(expr, {"j": j, "json": json}))
-        why = "false: " + expr
-    except Exception as e:
-        good, why = False, "%s: %s" % (type(e).__name__, e)
-    print("ok\t%s" % name if good else "FAIL\t%s\t%s" % (name, why))
-'
-json_checks() {
-  local status name why
-  while IFS=$'\t' read -r status name why; do
-    if [ "$status" = ok ]; then ok "$name"; else fail "$name" "$why"; fi
-  done < <(python3 -c "$PYCHECK" "$1" "$2")
-}
 same_files() {  # same_files DIR1 DIR2 FILE...: byte-identical
   local a=$1 b=$2
   shift 2
@@ -328,5 +278,114 @@ PPCONV_WARN_AFTER_S=3 run_bg 3 INT render builtin:sphere256 --level cycle --out 
 check "--quiet silences the warning and the progress" test -z "$(grep -v 'interrupted by SIGINT' "$T/err.txt")"
 check "... (the run was interrupted: exit 130)" test "$rc" -eq 130
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+# ------------------------------------------------------------------ vector folders, checked before the replay
+# (each field of each file: a bad one is one line naming the file and the field, never an internal error)
+mkvf() {  # mkvf DIR: a well-formed folder (2 banks of 4 words, 2 edges) for the cases below to break
+  mkdir -p "$1"
+  printf -- '-GN_P=2 -GM=2\n' >"$1/params.txt"
+  printf 'scene s\nconfiguration c\ncycles 2\nbanks 2\nbank_words 4\nbase_w 2\nbase_h 2\nbase_words 4\n' >"$1/meta.txt"
+  printf '0000000000000000000000000\n8000000000000000000000000\n' >"$1/stimulus.hex"
+  printf '00\n00\n' >"$1/expected.hex"
+  printf '00\n01\n02\n03\n' >"$1/bank0.hex"
+  printf '00\n01\n02\n03\n' >"$1/bank1.hex"
+}
+mkvf vf-meta && sed -i 's/^bank_words 4/bank_words x4/' vf-meta/meta.txt
+expect_bad "a vector folder: a count that is not a number" "" vf-meta/meta.txt bank_words -- vectors --check vf-meta
+mkvf vf-stim && printf '00000000zz000000000000000\n8000000000000000000000000\n' >vf-stim/stimulus.hex
+expect_bad "a vector folder: a stimulus line that is not hex" "" vf-stim/stimulus.hex "line 1" -- vectors --check vf-stim
+mkvf vf-short && printf '0000\n8000000000000000000000000\n' >vf-short/stimulus.hex
+expect_bad "a vector folder: a short stimulus line" "" vf-short/stimulus.hex "line 1" -- vectors --check vf-short
+mkvf vf-len && printf '00\n' >vf-len/expected.hex
+expect_bad "a vector folder: expected.hex shorter than cycles" "" vf-len/expected.hex cycles -- vectors --check vf-len
+mkvf vf-bank && printf '00\n01\n' >vf-bank/bank1.hex
+expect_bad "a vector folder: a bank of the wrong length" "" vf-bank/bank1.hex bank_words -- vectors --check vf-bank
+mkvf vf-word && printf '00\n10000\n02\n03\n' >vf-word/bank0.hex
+expect_bad "a vector folder: a voxel word of 5 hex digits" "" vf-word/bank0.hex "line 2" -- vectors --check vf-word
+mkvf vf-base && sed -i 's/^base_words 4/base_words 5/' vf-base/meta.txt
+expect_bad "a vector folder: base_words not base_w x base_h" "" vf-base/meta.txt base_words -- vectors --check vf-base
+mkvf vf-miss && rm vf-miss/bank1.hex
+expect_bad "a vector folder: a bank file missing" "" vf-miss/bank1.hex missing -- vectors --check vf-miss
+mkvf vf-fifo && rm vf-fifo/bank0.hex && mkfifo vf-fifo/bank0.hex
+expect_bad "a vector folder: a FIFO as a bank (no blocking read)" "" vf-fifo/bank0.hex "regular file" -- vectors --check vf-fifo
+mkvf vf-params
+expect_bad "a vector folder of no built configuration" "" vf-params/params.txt params -- vectors --check vf-params
+
+# ------------------------------------------------------------------ progress at every level
+# The golden levels show their slices (rows at the ray caster), tlm its cycles, on stderr past two
+# seconds (PPCONV_PROGRESS_AFTER_S lowers that limit, so that a short run shows its line): what is
+# done of what, the rate, the time left, a plain line off a terminal; stdout holds the summary only.
+stdout_clean() { ! grep -q '^ppconv:' "$T/out.txt" && ! grep -q $'\r' "$T/out.txt" && head -1 "$T/out.txt" | grep -q '^level '; }
+for lv in golden-float:slices golden-fixed:slices raycast:rows tlm:cycles; do
+  l=${lv%%:*} unit=${lv#*:}
+  left='about'
+  [ "$l" = tlm ] && left='at most'
+  of='of'
+  [ "$l" = tlm ] && of='of at most'
+  PPCONV_PROGRESS_AFTER_S=0 run render builtin:sphere256 --level "$l" --threads 1 --out "$T/p-$l"
+  check "progress at $l: the run exits 0" test "$rc" -eq 0
+  check "... shows its $unit (done, rate, time left) on stderr" \
+    grep -qE "^ppconv: $l: [0-9]+ $of [0-9]+ $unit \([0-9]+%\), .* $unit/s, .* elapsed, $left .* left\$" "$T/err.txt"
+  check "... and stdout holds the summary only" stdout_clean
+  run render base.toml --level "$l" --out "$T/q-$l"
+  check "a fast run at $l shows no progress" test -z "$(grep -E "^ppconv: $l: [0-9]+ of" "$T/err.txt")"
+done
+# at the default limit (two seconds), a run that takes longer shows its progress (stopped by a
+# SIGINT once it has), --quiet none
+run_bg ' rows \(' INT render builtin:sphere256 --level raycast --set render.raycast_supersample=8 --threads 1 --out "$T/p-long"
+check "a ray caster run past two seconds shows its rows" grep -qE '^ppconv: raycast: [0-9]+ of 256 rows \([0-9]+%\), .* rows/s, [0-9.]+ s elapsed, about .* left$' "$T/err.txt"
+check "... not before two seconds" grep -qE '^ppconv: raycast: .* rows/s, [2-9]\.[0-9] s elapsed' "$T/err.txt"
+check "... and nothing on stdout" test ! -s "$T/out.txt"
+PPCONV_PROGRESS_AFTER_S=0 run render builtin:sphere256 --level golden-fixed --out "$T/p-quiet" --quiet
+check "--quiet silences the golden levels' progress" test ! -s "$T/err.txt"
+
+# ------------------------------------------------------------------ waves: widths, reruns
+if command -v fst2vcd >/dev/null; then
+  # the cycle level dumps each register at its width, signed ones as integers, shown signed decimal
+  run render base.toml --level cycle --waves "$T/wc/w.fst" --waves-window 100:140 --out "$T/wc" --quiet
+  check "cycle waves: exit 0" test "$rc" -eq 0
+  fst2vcd "$T/wc/w.fst" >"$T/wc.vcd" 2>/dev/null
+  check "... j_group.W0_D_q dumped as a 14-bit signed integer (stage_bits)" \
+    bash -c "awk '/scope module j_group/ { j = 1 } j && /W0_D_q/ { print; exit }' '$T/wc.vcd' | grep -qE 'integer 14 .* W0_D_q'"
+  check "... and the .gtkw shows it in signed decimal" \
+    bash -c "grep -B1 -x 'top.core.pipe\[0\].j_group.W0_D_q' '$T/wc/w.gtkw' | head -1 | grep -qx '@420'"
+  # the rtl level: Verilator dumps the element words at 64 bits; the .gtkw shows each register's
+  # own bits (W0-D of the i-group: 9 bits, voxel bits + 1) in signed decimal
+  run render base.toml --level rtl --set hardware.pipelines=2 --set kernel.name=lagrange2 --waves "$T/wr/w.fst" --out "$T/wr" --quiet
+  if [ "$rc" -eq 0 ]; then
+    R=top.core.rtl.ppconv_core.pipe[0].i_group.W0_D
+    fst2vcd "$T/wr/w.fst" 2>/dev/null | awk '/scope module i_group/ { i = 1 } i && / W0_D / { print; exit }' >"$T/wr.var"
+    check "rtl waves: W0_D is a 64-bit vector in the dump" grep -qE 'wire 64 .* W0_D \[63:0\]' "$T/wr.var"
+    bits=""
+    for i in 55 56 57 58 59 60 61 62 63; do bits="$bits ($i)$R[63:0]"; done
+    check "... the .gtkw shows its 9 bits [8:0] in signed decimal" \
+      bash -c "grep -B1 -xF '#{$R[8:0]}$bits' '$T/wr/w.gtkw' | head -1 | grep -qx '@420'"
+  else
+    echo "skip the rtl waves (no verilated configuration with N_p 2 in this build)"
+  fi
+fi
+# a rerun from a report redoes its waves: the scope and the window, the dump into its --out
+run render base.toml --level cycle --waves "$T/wv1/w.fst" --waves-window 20:60 --waves-scope top.core.address_generator \
+  --out "$T/wv1" --quiet
+check "a run with waves exits 0" test "$rc" -eq 0
+json_checks "$T/wv1/report.json" "its report records the waves options | j['run']['waves']['file'] == 'w.fst' and j['run']['waves']['scope'] == ['top.core.address_generator'] and j['run']['waves']['window'] == [20, 60] and j['run']['waves']['path'] == '$T/wv1/w.fst'"
+(cd / && "$PPCONV" render "$T/wv1/report.json" --out "$T/wv2" --quiet) >"$T/out.txt" 2>"$T/err.txt"
+check "its rerun exits 0" test $? -eq 0
+check "... and writes the waves into its --out folder" test -s "$T/wv2/w.fst" -a -s "$T/wv2/w.gtkw"
+if command -v fst2vcd >/dev/null; then
+  vcd_body() { fst2vcd "$1" 2>/dev/null | sed '/^\$date/,/\$end/d; /^\$version/,/\$end/d'; }
+  check "... the same signals and values (fst2vcd)" cmp -s <(vcd_body "$T/wv1/w.fst") <(vcd_body "$T/wv2/w.fst")
+  check "... of the recorded scope only" test -z "$(vcd_body "$T/wv2/w.fst" | grep -F 'scope module pipe')"
+fi
+check "... and the same save file (but its own name)" cmp -s <(grep -v '^\[savefile\]' "$T/wv1/w.gtkw") <(grep -v '^\[savefile\]' "$T/wv2/w.gtkw")
+json_checks "$T/wv2/report.json" "the rerun's report records the same waves options | j['run']['waves']['window'] == [20, 60] and j['run']['waves']['scope'] == ['top.core.address_generator'] and j['run']['waves']['path'] == '$T/wv2/w.fst'"
+run render "$T/wv1/report.json" --level golden-float --out "$T/wv3"
+check "a rerun at a level without waves exits 0" test "$rc" -eq 0
+check "... says the waves are not redone" grep -qF "the report's waves (w.fst) are not redone" "$T/err.txt"
+check "... and dumps nothing" test ! -e "$T/wv3/w.fst"
+run render "$T/wv1/report.json" --waves "$T/wv4/x.vcd" --out "$T/wv4" --quiet
+check "--waves on a rerun takes the recorded dump's place" test "$rc" -eq 0 -a -s "$T/wv4/x.vcd" -a ! -e "$T/wv4/w.fst"
+printf '{"schema_version": 2, "resolved_scene": %s, "run": {"waves": {"file": "../w.fst"}}}\n' \
+  "$(python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))["resolved_scene"]))' "$T/wv1/report.json")" >badwaves.json
+expect_bad "a report whose waves name a path" "$T/o-bw" badwaves.json run.waves -- render badwaves.json --out "$T/o-bw"
+
+test_summary

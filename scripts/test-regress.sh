@@ -7,21 +7,11 @@
 # one line naming the file and the field, before any run, writing nothing.
 # Usage: scripts/test-regress.sh PATH-TO-PPCONV
 set -u
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV" >&2
-  exit 2
-fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-here=$(cd "$(dirname "$0")/.." && pwd)
+. "$(dirname "$0")/test-lib.sh"
+test_init regress "$@"
+here=$SRC
 tests=$here/testbench/regress/tests
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-regress.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
 
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
 # line_has FILE RUN PATTERN: the summary line of RUN matches PATTERN (grep -E)
 line_has() { grep -E "^[A-Za-z]+ +[0-9.-]+ +[0-9.]+  $2 " "$1" | grep -qE "$3"; }
 
@@ -216,5 +206,4 @@ assert e['cycles'] == r['cycles'] and e['time_s'] > 0 and e['memory_bytes'] > 0,
   ok "render --estimate --json: the cycles the run then measures" || fail "render --estimate"
 [ ! -e out ] && ok "--estimate writes no output" || fail "--estimate wrote out/"
 
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+test_summary
