@@ -417,7 +417,8 @@ const FormatPreset kPresets[] = {
     {"default", 10, 8, 4, 0, 12, 0, 16, 16, Rounding::nearest},
     // W, P, G, F, L, LUT index, C, A: `ppconv fixed-sweep --out DIR` (2026-12-19), results/fixed-sweep/
     {"min50db", 6, 6, 0, 16, 8, 7, 11, 11, Rounding::nearest},
-    {"min40db", 5, 6, 0, 12, 8, 6, 9, 10, Rounding::nearest},
+    // (F 14, not the search's 12: re-measured with the border slots, README "Fixed-point error analysis")
+    {"min40db", 5, 6, 0, 14, 8, 6, 9, 10, Rounding::nearest},
 };
 }  // namespace
 
