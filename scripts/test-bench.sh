@@ -10,18 +10,6 @@ set -u
 . "$(dirname "$0")/test-lib.sh"
 test_init bench "$@"
 
-# expect_bad NAME NEEDLE1 NEEDLE2 -- ARGS: exit 2, one line on stderr with both needles, no rows run
-expect_bad() {
-  local name=$1 n1=$2 n2=$3
-  shift 4
-  run "$@"
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$T/err.txt")" -eq 1 ] && grep -qF -- "$n1" "$T/err.txt" &&
-    grep -qF -- "$n2" "$T/err.txt" && [ ! -s "$T/out.txt" ]; then
-    ok "$name"
-  else
-    fail "$name" "rc $rc, stderr: $(head -c 300 "$T/err.txt")"
-  fi
-}
 # py NAME EXPR: evaluates a Python expression over j (the JSON) and md (the Markdown)
 py() {
   if python3 - "$T/b.json" "$T/b.md" "$2" <<'EOF'; then ok "$1"; else fail "$1"; fi
@@ -33,12 +21,12 @@ sys.exit(0 if eval(sys.argv[3]) else 1)
 EOF
 }
 
-expect_bad "an unknown scene is bad input" "nope" "--scene" -- bench --scene nope
-expect_bad "an unknown level is bad input" "bogus" "--only-level" -- bench --only-level bogus
-expect_bad "the plot must be a .png" "plot.txt" "--plot" -- bench --plot plot.txt
-expect_bad "an unwritable --json folder is bad input" "/nonexistent/b.json" "--json" -- bench --json /nonexistent/b.json
-expect_bad "an unwritable --markdown folder is bad input" "/nonexistent/b.md" "--markdown" -- bench --markdown /nonexistent/b.md
-expect_bad "--threads 0 is bad input" "--threads" "1..256" -- bench --threads 0
+expect_refused "an unknown scene is bad input" "nope" "--scene" -- bench --scene nope
+expect_refused "an unknown level is bad input" "bogus" "--only-level" -- bench --only-level bogus
+expect_refused "the plot must be a .png" "plot.txt" "--plot" -- bench --plot plot.txt
+expect_refused "an unwritable --json folder is bad input" "/nonexistent/b.json" "--json" -- bench --json /nonexistent/b.json
+expect_refused "an unwritable --markdown folder is bad input" "/nonexistent/b.md" "--markdown" -- bench --markdown /nonexistent/b.md
+expect_refused "--threads 0 is bad input" "--threads" "1..256" -- bench --threads 0
 
 run bench --list
 if [ "$rc" -eq 0 ] && [ "$(grep -c ' quick ' "$T/out.txt")" -ge 4 ] && grep -q ' full ' "$T/out.txt" &&

@@ -7,44 +7,17 @@
 # and format.preset. Checks values, never times.
 # Usage: scripts/test-fixed-sweep.sh PATH-TO-PPCONV
 set -u
-if [ $# -lt 1 ] || [ ! -x "$1" ]; then
-  echo "usage: $0 PATH-TO-PPCONV (an executable)" >&2
-  exit 2
-fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-fixed-sweep.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
+. "$(dirname "$0")/test-lib.sh"
+test_init fixed-sweep "$@"
 
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
-rc=0
-run() {
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
-  rc=$?
-}
-expect_bad() {
-  local name=$1 n1=$2 n2=$3
-  shift 4
-  run "$@"
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$T/err.txt")" -eq 1 ] && grep -qF -- "$n1" "$T/err.txt" &&
-    grep -qF -- "$n2" "$T/err.txt" && [ ! -s "$T/out.txt" ]; then
-    ok "$name"
-  else
-    fail "$name" "rc $rc, stderr: $(head -c 300 "$T/err.txt")"
-  fi
-}
-
-expect_bad "an unknown scene is bad input" "nope" "--scene" -- fixed-sweep --out "$T/x" --scene nope
-expect_bad "an unknown parameter is bad input" "bogus" "--param" -- fixed-sweep --out "$T/x" --param bogus
-expect_bad "--threads 0 is bad input" "--threads" "1..256" -- fixed-sweep --out "$T/x" --threads 0
+expect_refused "an unknown scene is bad input" "nope" "--scene" -- fixed-sweep --out "$T/x" --scene nope
+expect_refused "an unknown parameter is bad input" "bogus" "--param" -- fixed-sweep --out "$T/x" --param bogus
+expect_refused "--threads 0 is bad input" "--threads" "1..256" -- fixed-sweep --out "$T/x" --threads 0
 touch "$T/file"
-expect_bad "--out a file is bad input" "$T/file" "--out" -- fixed-sweep --out "$T/file"
-expect_bad "a bad preset names the file and the field" "builtin:fig11a" "format.preset" -- \
+expect_refused "--out a file is bad input" "$T/file" "--out" -- fixed-sweep --out "$T/file"
+expect_refused "a bad preset names the file and the field" "builtin:fig11a" "format.preset" -- \
   render builtin:fig11a --level golden-fixed --out "$T/r" --set format.preset=min30db
-expect_bad "a preset that is not a string" "builtin:fig11a" "format.preset" -- \
+expect_refused "a preset that is not a string" "builtin:fig11a" "format.preset" -- \
   render builtin:fig11a --level golden-fixed --out "$T/r" --set format.preset=3
 [ ! -e "$T/r" ] && ok "a bad preset writes nothing" || fail "a bad preset writes nothing"
 
@@ -86,5 +59,4 @@ if [ "$rc" -eq 0 ] && python3 -c "
 import json,sys; j=json.load(open('$T/ov/report.json')); f=j['resolved_scene']['format']
 sys.exit(0 if f['weight_frac_bits']==13 and f['alpha_bits']==10 and f['guard_bits']==0 else 1)"; then ok "an explicit key overrides the preset"; else fail "an explicit key overrides the preset"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+test_summary

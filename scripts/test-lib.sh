@@ -1,5 +1,5 @@
 # The preamble of the end-to-end test scripts (test-cli.sh, test-frontdoor.sh, test-regress.sh,
-# test-bench.sh), sourced, not run:
+# test-bench.sh, test-report.sh, test-fixed-sweep.sh), sourced, not run:
 #   . "$(dirname "$0")/test-lib.sh"
 #   test_init NAME "$@"        # usage check, PPCONV, SRC, a scratch folder T (the working folder,
 #                              # removed at exit), the counters
@@ -77,6 +77,20 @@ json_checks() {
   while IFS=$'\t' read -r status name why; do
     if [ "$status" = ok ]; then ok "$name"; else fail "$name" "$why"; fi
   done < <(python3 -c "$TEST_LIB_PYCHECK" "$1" "$2")
+}
+
+# expect_refused NAME NEEDLE1 NEEDLE2 -- ARGS: ppconv ARGS exits 2 with one line on stderr holding
+# both needles, and nothing on stdout.
+expect_refused() {
+  local name=$1 n1=$2 n2=$3
+  shift 4
+  run "$@"
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$T/err.txt")" -eq 1 ] && grep -qF -- "$n1" "$T/err.txt" &&
+    grep -qF -- "$n2" "$T/err.txt" && [ ! -s "$T/out.txt" ]; then
+    ok "$name"
+  else
+    fail "$name" "rc $rc, stderr: $(head -c 300 "$T/err.txt")"
+  fi
 }
 
 test_summary() {

@@ -8,44 +8,21 @@
 #   without --rerun: the bad input and one quick report (CTest `cli_report`, the default suite);
 #   --rerun: also the second run and the comparison (CTest `cli_report_rerun`, label slow).
 set -u
-if [ $# -lt 1 ] || [ ! -x "$1" ] || { [ $# -ge 2 ] && [ "$2" != --rerun ]; }; then
+if [ $# -ge 2 ] && [ "$2" != --rerun ]; then
   echo "usage: $0 PATH-TO-PPCONV [--rerun]" >&2
   exit 2
 fi
-PPCONV=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 rerun=0
 [ "${2:-}" = --rerun ] && rerun=1
-T=$(mktemp -d "${TMPDIR:-/tmp}/ppconv-report.XXXXXX") || exit 2
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 2
-
-passed=0
-failed=0
-ok() { echo "ok   $1"; passed=$((passed + 1)); }
-fail() { echo "FAIL $1${2:+ -- $2}"; failed=$((failed + 1)); }
-rc=0
-run() {
-  "$PPCONV" "$@" </dev/null >"$T/out.txt" 2>"$T/err.txt"
-  rc=$?
-}
-expect_bad() {
-  local name=$1 n1=$2 n2=$3
-  shift 4
-  run "$@"
-  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$T/err.txt")" -eq 1 ] && grep -qF -- "$n1" "$T/err.txt" &&
-    grep -qF -- "$n2" "$T/err.txt" && [ ! -s "$T/out.txt" ]; then
-    ok "$name"
-  else
-    fail "$name" "rc $rc, stderr: $(head -c 300 "$T/err.txt")"
-  fi
-}
+. "$(dirname "$0")/test-lib.sh"
+test_init report "$@"
 
 touch "$T/afile"
-expect_bad "--out is required" "--out" "required" -- report --quick
-expect_bad "--out onto a file is bad input" "afile" "--out" -- report --quick --out "$T/afile"
+expect_refused "--out is required" "--out" "required" -- report --quick
+expect_refused "--out onto a file is bad input" "afile" "--out" -- report --quick --out "$T/afile"
 mkdir -p "$T/hasmd/report.md"
-expect_bad "--out whose report.md is a folder is bad input" "report.md" "--out" -- report --quick --out "$T/hasmd"
-expect_bad "an unknown option is bad input" "--bogus" "" -- report --quick --out "$T/x" --bogus
+expect_refused "--out whose report.md is a folder is bad input" "report.md" "--out" -- report --quick --out "$T/hasmd"
+expect_refused "an unknown option is bad input" "--bogus" "" -- report --quick --out "$T/x" --bogus
 if [ ! -e "$T/x" ] && [ -z "$(ls -A "$T/hasmd/report.md")" ]; then ok "bad input writes nothing"; else fail "bad input writes nothing"; fi
 
 run report --quick --out "$T/r1" --quiet
@@ -118,5 +95,4 @@ for f in $(cd "$T/r1" && find . -name '*.png' -o -name '*.exr' | sort); do
 done
 if [ "$same" -eq 1 ] && [ "$n" -ge 30 ]; then ok "a rerun reproduces every image byte for byte ($n files)"; else fail "images of the rerun ($n files)"; fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+test_summary

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "frontend/child_process.h"
 #include "frontend/render.h"
 #include "golden/error.h"
 #include "levels/rtl_select.h"
@@ -73,20 +74,6 @@ const std::vector<BenchLevel>& bench_levels() {
 
 namespace {
 
-std::string self_exe() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot read /proc/self/exe: " + ec.message());
-  return p.string();
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 struct ChildRun {
   int status = 0;       // exit status (0 ok, 1 a check failed, 2 bad input, 3 internal)
   json report;          // report.json (when written)
@@ -103,27 +90,13 @@ ChildRun run_render(const std::string& exe, const BenchScene& sc, const BenchLev
                                    "--threads", std::to_string(threads)};
   for (const auto& s : sc.sets) args.insert(args.end(), {"--set", s});
   for (const auto& s : lv.sets) args.insert(args.end(), {"--set", s});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  const std::string err_path = (dir / "stderr.txt").string(), out_path = (dir / "stdout.txt").string();
-  posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe);
-  int status = 0;
-  struct rusage ru {};
-  wait4(pid, &status, 0, &ru);
+  const ChildExit e = run_child(args, dir, false);
   ChildRun r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.maxrss = uint64_t(ru.ru_maxrss) * 1024;
-  r.stderr_text = read_file(err_path);
+  r.status = e.code;
+  r.maxrss = e.maxrss;
+  r.stderr_text = e.stderr_text;
   const fs::path rep = dir / "report.json";
-  if (fs::exists(rep)) r.report = json::parse(read_file(rep));
+  if (fs::exists(rep)) r.report = json::parse(read_text(rep));
   std::error_code ec;
   fs::remove_all(dir, ec);
   return r;
@@ -194,14 +167,6 @@ void check_writable(const std::string& path, const char* opt) {
   if (fs::is_directory(p)) throw InputError(path, opt, "is a folder");
 }
 
-bool have_gnuplot() {
-  const char* path = std::getenv("PATH");
-  std::stringstream ss(path ? path : "");
-  for (std::string d; std::getline(ss, d, ':');)
-    if (!d.empty() && access((fs::path(d) / "gnuplot").c_str(), X_OK) == 0) return true;
-  return false;
-}
-
 // The plot: samples per second (wall) against the RMSE against golden-float, log-log, one point
 // per scene and level (the exact rows on the "exact" line at the bottom).
 void write_plot(const json& res, const std::string& png) {
@@ -260,31 +225,7 @@ void write_plot(const json& res, const std::string& png) {
      << "' index (i-1) using 1:2 with points pointsize 1.8 pointtype (i+3) title word(levels, i), \\\n"
      << "     for [i=1:words(levels)] '' index (i-1) using 1:2:3 with labels offset 0.9,0.7 font ',8' notitle\n";
   std::ofstream(dir / "plot.gp") << gp.str();
-  const std::string cmd = "gnuplot '" + (dir / "plot.gp").string() + "' 2>'" + (dir / "gnuplot.err").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  const std::string err = read_file(dir / "gnuplot.err");
-  std::error_code ec;
-  if (rc != 0 || !fs::exists(tmp_png)) {
-    fs::remove(tmp_png, ec);
-    fs::remove_all(dir, ec);
-    throw std::runtime_error("gnuplot failed: " + err);
-  }
-  commit(tmp_png, png);
-  fs::remove_all(dir, ec);
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
-  return b;
-}
-
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
+  run_gnuplot(dir, tmp_png, png);
 }
 
 }  // namespace

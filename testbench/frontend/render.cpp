@@ -41,8 +41,9 @@ Prepared prepare(const Scene& scene) {
   if (border) {
     // they stream M - 1 more voxels per side: past the core's largest side (1024) a scene that
     // does not ask for them gets the paper's slots (the report's config.border_slots says so)
-    const int longest = std::max({d[0], d[1], d[2]}), Np = std::max(1, scene.hardware.pipelines);
-    const int streamed = (longest + k.M - 1 + Np - 1) / Np * Np;
+    const int longest = std::max({d[0], d[1], d[2]});
+    const auto ext = Layout::for_volume(d, std::max(1, scene.hardware.pipelines), k.M, true).ext;
+    const int streamed = *std::max_element(ext.begin(), ext.end());
     if (streamed > 1024 && longest <= 1024) {
       if (scene.hardware.border_slots_given)
         throw InputError(scene.file, "hardware.border_slots",

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "frontend/child_process.h"
 #include "frontend/data_dir.h"
 #include "frontend/image_io.h"
 #include "frontend/render.h"
@@ -58,20 +59,6 @@ const MemoryTime kTodayMemory[] = {
 // (testbench/tests/test_shearwarp.cpp Figure11.*: the paper's "antialiasing effect").
 constexpr double kBoxMarginDb = 3.0;
 
-std::string self_exe() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot read /proc/self/exe: " + ec.message());
-  return p.string();
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 std::string fmt(const char* spec, double v) {
   char b[64];
   std::snprintf(b, sizeof b, spec, v);
@@ -83,28 +70,6 @@ std::string db(const json& v) { return v.is_number() ? fmt("%.2f dB", v.get<doub
 json psnr_json(const ImageError& e) {
   return {{"max_abs", e.max_abs}, {"rmse", e.rmse},
           {"psnr_db", std::isfinite(e.psnr_db) ? json(e.psnr_db) : json(nullptr)}};
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
-  return b;
-}
-
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-
-bool have_gnuplot() {
-  const char* path = std::getenv("PATH");
-  std::stringstream ss(path ? path : "");
-  for (std::string d; std::getline(ss, d, ':');)
-    if (!d.empty() && access((fs::path(d) / "gnuplot").c_str(), X_OK) == 0) return true;
-  return false;
 }
 
 // Progress on stderr: a line a step once the run is past two seconds.
@@ -146,44 +111,19 @@ Rendered run_render(const std::string& exe, const fs::path& dir, const Fig11Rend
   char tmpl[] = "/tmp/ppconv-report-XXXXXX";
   if (!mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
   const fs::path tmp = tmpl;
-  const std::string err_path = (tmp / "stderr.txt").string(), out_path = (tmp / "stdout.txt").string();
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const auto t0 = Clock::now();
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe);
-  int status = 0;
-  for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
-    if (w < 0 && errno != EINTR) throw std::runtime_error("waitpid failed for " + r.command);
-    if (interrupted()) {
-      // the child (ours) stops too; no output of the report is written
-      kill(pid, SIGTERM);
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      std::error_code ec;
-      fs::remove_all(tmp, ec);
-      throw Interrupted(interrupt_signal(), "fig11/" + s.name + " (its ppconv render ended too)");
-    }
-    usleep(10000);
-  }
+  const ChildExit e = run_child(args, tmp, true);
   r.wall_s = since(t0);
-  const std::string err = slurp(err_path);
   std::error_code ec;
   fs::remove_all(tmp, ec);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  // the child (ours) stopped too; no output of the report is written
+  if (e.interrupted) throw Interrupted(interrupt_signal(), "fig11/" + s.name + " (its ppconv render ended too)");
+  const std::string& err = e.stderr_text;
+  const int code = e.code;
   if (code != 0 && code != 1)
     throw std::runtime_error(r.command + " exited " + std::to_string(code) + ": " + err);
   if (!fs::exists(out / "report.json")) throw std::runtime_error(r.command + " wrote no report.json: " + err);
-  r.report = json::parse(slurp(out / "report.json"));
+  r.report = json::parse(read_text(out / "report.json"));
   return r;
 }
 
@@ -224,17 +164,7 @@ void gnuplot(const std::string& script_body, const std::vector<std::pair<std::st
   }
   const std::string tmp_png = temp_name(png);
   std::ofstream(dir / "plot.gp") << "set output '" << tmp_png << "'\n" << body;
-  const std::string cmd = "gnuplot '" + (dir / "plot.gp").string() + "' 2>'" + (dir / "gnuplot.err").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  const std::string err = slurp(dir / "gnuplot.err");
-  std::error_code ec;
-  if (rc != 0 || !fs::exists(tmp_png)) {
-    fs::remove(tmp_png, ec);
-    fs::remove_all(dir, ec);
-    throw std::runtime_error("gnuplot failed: " + err);
-  }
-  commit(tmp_png, png);
-  fs::remove_all(dir, ec);
+  run_gnuplot(dir, tmp_png, png);
 }
 
 // The verdict's "against", relative to the data folder (the same text from any checkout)

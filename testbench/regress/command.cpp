@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "frontend/child_process.h"
 #include "golden/error.h"
 #include "regress/collect.h"
 #include "regress/matrix.h"
@@ -112,13 +113,6 @@ int run_shard(const std::string& out, int sub, int k, int jobs, bool quiet) {
   const bool ok = execute(runs, ro, &sig);
   write_shard_state(out, sub, k, ok ? "finished" : "killed", sig, job_s);
   return ok ? 0 : 128 + sig;
-}
-
-std::string self_exe() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find this program's path (/proc/self/exe)");
-  return p.string();
 }
 
 std::string human_bytes(double b) {

@@ -25,15 +25,7 @@ inline std::vector<std::string> with(std::vector<std::string> a, const std::vect
 
 // The frame's register writes from the driver, and the register file they give.
 inline FrameProgram program_of(const Prepared& p, hw::Fault fault = hw::FAULT_NONE) {
-  FrameSpec fs;
-  fs.core = &p.cfg.core;
-  fs.layout = p.cfg.layout;
-  fs.fz = &p.fz;
-  fs.kernel = p.cfg.kernel;
-  fs.transfer = &p.transfer;
-  fs.border = p.cfg.border;
-  fs.fault = fault;
-  return program_frame(fs);
+  return program_scene(p, p.cfg.core, fault);
 }
 inline void apply(const FrameProgram& prog, hw::RegisterFile& regs) {
   for (const auto& [a, d] : prog.writes) regs.write(a, d);
