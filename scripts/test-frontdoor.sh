@@ -248,7 +248,7 @@ run_bg 1 INT table 3
 check "SIGINT during table 3 (its simulations in child processes): exit 130" test "$rc" -eq 130
 check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
 sleep 0.3
-check "... no simulation left running" test -z "$(pgrep -f "$PPCONV table 3")"
+check "... no simulation left running" test -z "$(pgrep -fx "$PPCONV table 3")"  # (-x: this run's command line whole, not a concurrent test's table 3 --V ...)
 
 # stale temporaries of an ended process are removed, a user's files kept
 S="$T/stale"

@@ -91,12 +91,28 @@ void ProgressWatch::run() {
   std::unique_ptr<Progress> p;
   WorkMeter::Snapshot phase;
   std::unique_lock<std::mutex> lock(m_);
+  // When a phase has ended: its last line — the one it was showing, brought to its end, or one this
+  // watch never saw running (it began and ended between two samples, or just before the watch was
+  // stopped) — so that a run past the limit always shows its line, however the samples fell.
+  auto settle_ended = [&] {
+    const WorkMeter::Snapshot e = w.last_ended();
+    const bool shown = p && e.generation == phase.generation;
+    if (shown) p->update(std::min(phase.total, e.count / phase.per_unit));
+    if (e.total > 0 && e.generation > seen && !shown) {
+      Progress missed(e.what, e.unit, e.total, true);
+      missed.exact_total();
+      missed.started_at(e.start);
+      missed.update(std::min(e.total, e.count / e.per_unit));
+      missed.finish();
+    }
+    if (p) p->finish();
+    p.reset();
+  };
   for (;;) {
     cv_.wait_for(lock, std::chrono::milliseconds(25), [this] { return stop_; });
     if (stop_) break;
     if (w.generation.load() != seen) {  // a phase began or ended
-      if (p) p->finish();
-      p.reset();
+      settle_ended();
       phase = w.snapshot();
       seen = phase.generation;
       if (!phase.what.empty() && phase.total > 0) {
@@ -107,6 +123,7 @@ void ProgressWatch::run() {
     }
     if (p) p->update(std::min(phase.total, w.count.load(std::memory_order_relaxed) / phase.per_unit));
   }
+  if (w.generation.load() != seen) settle_ended();
   if (p) p->finish();
 }
 

@@ -24,14 +24,21 @@ struct WorkMeter {
   std::atomic<uint64_t> count{0};
 
   struct Snapshot {
-    uint64_t generation = 0;
+    uint64_t generation = 0;  // the generation its phase began with
     std::string what, unit;
     uint64_t total = 0, per_unit = 1;
     std::chrono::steady_clock::time_point start;
+    uint64_t count = 0;  // (ended phases: the final count)
   };
+  Snapshot ended;  // the phase that ended last (guarded by m): a watch that sampled too late to
+                   // see it running still reports it
   Snapshot snapshot() {
     std::lock_guard<std::mutex> lock(m);
-    return {generation.load(), what, unit, total, per_unit, start};
+    return {generation.load(), what, unit, total, per_unit, start, 0};
+  }
+  Snapshot last_ended() {
+    std::lock_guard<std::mutex> lock(m);
+    return ended;
   }
 };
 
@@ -54,11 +61,12 @@ class WorkPhase {
     w.per_unit = per_unit > 0 ? per_unit : 1;
     w.start = std::chrono::steady_clock::now();
     w.count.store(0);
-    w.generation.fetch_add(1);
+    began_ = w.generation.fetch_add(1) + 1;
   }
   ~WorkPhase() {
     WorkMeter& w = work_meter();
     std::lock_guard<std::mutex> lock(w.m);
+    w.ended = {began_, w.what, w.unit, w.total, w.per_unit, w.start, w.count.load()};
     w.what.clear();
     w.unit.clear();
     w.total = 0;
@@ -66,6 +74,9 @@ class WorkPhase {
   }
   WorkPhase(const WorkPhase&) = delete;
   WorkPhase& operator=(const WorkPhase&) = delete;
+
+ private:
+  uint64_t began_ = 0;
 };
 
 }  // namespace ppconv

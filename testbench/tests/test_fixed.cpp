@@ -108,7 +108,9 @@ TEST(FixedAgainstExact, EverySampleStaysInsideTheBoundDerivedFromItsFormat) {
         EXPECT_LE(o.max_err, o.bound) << name << " " << k;
         // and tight: on these smooth blobs within a factor 4 of the measured error (1.07-3.6 here;
         // the bound it replaced, sum |w| vmax-based, was 10.6x for default lagrange3: 7.1 against 0.67)
-        if (std::string(k) != "nearest") EXPECT_LT(o.bound, 4 * o.max_err) << name << " " << k;
+        if (std::string(k) != "nearest") {
+          EXPECT_LT(o.bound, 4 * o.max_err) << name << " " << k;
+        }
         // and the ray's own exact sample (golden-float's for these kernels) differs from the
         // model's only by the DDA's cell-edge choice: within the bound plus its extrapolation
         EXPECT_LE(o.max_err_ray, o.bound + 0.01) << name << " " << k;
