@@ -28,9 +28,12 @@ Prepared prepare(const Scene& scene) {
   p.volume = load_scene_volume(scene);
   const auto& d = p.volume.dims;
   // M may depend on sigma_max (aa- kernels), and the cell anchor phi on M's parity.
-  Factorization first = factorize(scene.view, d, -0.5, scene.file);
+  // (the largest any part of the view needs)
+  const std::vector<Factorization> first = factorize_view(scene.view, d, -0.5, scene.file);
+  double sigma_max = 1;
+  for (const Factorization& f : first) sigma_max = std::max(sigma_max, f.sigma_max());
   Kernel k = scene.kernel;
-  k.M = kernel_taps(k.kind, k.width, first.sigma_max());
+  k.M = kernel_taps(k.kind, k.width, sigma_max);
   if (k.M > 32)
     throw InputError(scene.file, "kernel.name",
                      "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
@@ -52,13 +55,23 @@ Prepared prepare(const Scene& scene) {
       border = false;
     }
   }
-  p.fz = factorize(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
-  if (p.fz.base_w < 1 || p.fz.base_h < 1 || first.base_w < 1 || first.base_h < 1)
-    throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
-                     "the view gives an empty base plane (" + std::to_string(p.fz.base_w) + "x" +
-                         std::to_string(p.fz.base_h) + ")");
+  p.parts = factorize_view(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
+  p.fz = p.parts.front();
+  int base_side = 1;
+  for (const Factorization& f : p.parts) {
+    if (f.base_w < 1 || f.base_h < 1)
+      throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
+                       "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
+                           std::to_string(f.base_h) + ")");
+    base_side = std::max({base_side, f.base_w, f.base_h});
+  }
+  for (const Factorization& f : first)
+    if (f.base_w < 1 || f.base_h < 1)
+      throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
+                       "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
+                           std::to_string(f.base_h) + ")");
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
-                    scene.file, scene.hardware.V, std::max(p.fz.base_w, p.fz.base_h), border);
+                    scene.file, scene.hardware.V, base_side, border);
   return p;
 }
 

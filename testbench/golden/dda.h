@@ -39,6 +39,10 @@ struct SliceDDA {
 inline SliceDDA slice_dda(const Factorization& fz, const Kernel& kr, int F, int k) {
   SliceDDA s;
   s.F = F;
+  if (k < fz.k_first) {  // at or behind the eye's plane (a part's): D = 0, no slot has a ray
+    s.A = int64_t(1) << F;
+    return s;
+  }
   const double one = std::ldexp(1.0, F), A = fz.A(k);
   s.D = std::llround(one / A);
   s.A = std::llround(one * A);

@@ -36,8 +36,9 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
   const int levels = opts.raycast_mipmap ? 1 + int(std::floor(std::log2(std::max({vol.dims[0], vol.dims[1], vol.dims[2]})))) : 1;
   const std::vector<Volume> mips = opts.raycast_mipmap ? build_mipmaps(vol, levels) : std::vector<Volume>{};
   const int ss = std::max(1, opts.raycast_supersample);
-  const int ka = fz.axis_k;
-  const int nplanes = vol.dims[ka];
+  // the planes of the principal axis; of each ray's own when the view's rays span several
+  // (factorize_view's parts)
+  const bool per_ray_axis = fz.perspective && fz.parts > 1;
   const Mat3& R = fz.R;
   auto to_obj = [&](const Vec3& q) {  // R^T q
     return Vec3{R[0][0] * q[0] + R[1][0] * q[1] + R[2][0] * q[2], R[0][1] * q[0] + R[1][1] * q[1] + R[2][1] * q[2],
@@ -85,11 +86,20 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
               dir = to_obj({(px - fz.cx) / fz.f, (py - fz.cy) / fz.f, 1});
               fp_per_depth = 1.0 / fz.f;  // voxels per pixel at unit eye depth (dir has z_e = 1)
             }
+            int ka = fz.axis_k;
+            bool mirror = fz.mirror_k;
+            if (per_ray_axis) {
+              ka = 0;
+              for (int a = 1; a < 3; ++a)
+                if (std::fabs(dir[a]) > std::fabs(dir[ka])) ka = a;
+              mirror = dir[ka] < 0;
+            }
+            const int nplanes = vol.dims[ka];
             double C[3] = {0, 0, 0}, A = 0;
             const double dlen = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
             const double aexp = opts.opacity_correction ? dlen / std::fabs(dir[ka]) / (fz.perspective ? 1.0 : 1.0) : 1.0;
             for (int n = 0; n < nplanes && A < 1.0; ++n) {
-              const int plane = fz.mirror_k ? nplanes - 1 - n : n;
+              const int plane = mirror ? nplanes - 1 - n : n;
               const double tt = (plane - O[ka]) / dir[ka];
               if (!(tt > 0) && fz.perspective) continue;
               const Vec3 p = {O[0] + tt * dir[0], O[1] + tt * dir[1], O[2] + tt * dir[2]};

@@ -7,6 +7,7 @@
 // interpolating kernels (one-hot k-weights) the two coincide up to quantisation.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "golden/image.h"
 #include "golden/kernel.h"
@@ -46,6 +47,12 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
 
 // The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
 Image warp_to_final(const Image& base, const Factorization& fz, int width, int height);
+
+// The warp of a view's parts (factorize_view): each final pixel from the part that owns its ray.
+Image warp_parts_to_final(const std::vector<Image>& bases, const std::vector<Factorization>& parts, int width,
+                          int height);
+// The parts' base planes side by side (one transparent column between them), for baseplane.exr.
+Image baseplane_mosaic(const std::vector<Image>& bases);
 
 // Sample-order ray caster (ARCHITECTURE.md §1): one ray per final pixel (or s x s supersampled), samples
 // on the planes of the principal axis (the slices' spacing), trilinear interpolation,

@@ -143,11 +143,19 @@ struct Band {
     for (int kp = 0; kp < fz.Nk + ahead; ++kp) {
       if (kp < fz.Nk) {  // 2D resampling of slice kp for every ray of the band
         const int slot = one_hot ? 0 : kp % M;
-        const double A = fz.A(kp), inv_s = 1.0 / fz.sigma(kp);
+        // a slice before a part's first (at or behind the eye's plane) has no samples of its own;
+        // a kernel along k still reads it, at the ray's position on the first slice
+        const bool before = kp < fz.k_first;
+        const int ka = before ? fz.k_first : kp;
+        const double A = fz.A(ka), inv_s = 1.0 / fz.sigma(ka);
         AxisTaps& ct = cols[slot];
         AxisTaps& rt = rows[slot];
-        ct.build(BW, 0, A, fz.Bi(kp), fz.Ni, -fz.slots_below, fz.slots_above, kr, inv_s);
-        rt.build(BH, w0, A, fz.Bj(kp), fz.Nj, -fz.slots_below, fz.slots_above, kr, inv_s);
+        ct.build(BW, 0, A, fz.Bi(ka), fz.Ni, -fz.slots_below, fz.slots_above, kr, inv_s);
+        rt.build(BH, w0, A, fz.Bj(ka), fz.Nj, -fz.slots_below, fz.slots_above, kr, inv_s);
+        if (before) {
+          std::fill(ct.exists.begin(), ct.exists.end(), 0);
+          std::fill(rt.exists.begin(), rt.exists.end(), 0);
+        }
         {
           int e0 = 0, e1 = BW, t0 = 0, t1 = BW;
           while (e0 < BW && !ct.exists[e0]) ++e0;
@@ -295,6 +303,7 @@ struct Band {
       const int k = kp - ahead;  // the slice whose samples are complete
       if (k < 0) continue;
       work_done();
+      if (k < fz.k_first) continue;  // (no samples: before a part's first slice)
       const int sk = one_hot ? 0 : k % M;
       const AxisTaps& rt = rows[sk];
       double wk[64];
@@ -405,7 +414,12 @@ float correction_exponent(const Factorization& fz, const RenderOptions& opts) {
   // Path length of a ray through one slice (slice spacing 1), from the shear at the volume
   // centre: sqrt(1 + s_i^2 + s_j^2).
   double si = fz.si, sj = fz.sj;
-  if (fz.perspective) {
+  if (fz.perspective && fz.parts > 1) {
+    // a part: the ray through the centre of its base plane
+    const double h = fz.k_first - fz.k0;
+    si = ((fz.base_w - 1) / 2.0 - fz.Ti - fz.ei) / h;
+    sj = ((fz.base_h - 1) / 2.0 - fz.Tj - fz.ej) / h;
+  } else if (fz.perspective) {
     const double ci = (fz.Ni - 1) / 2.0, cj = (fz.Nj - 1) / 2.0, ck = (fz.Nk - 1) / 2.0 - fz.k0;
     si = (ci - fz.ei) / ck;
     sj = (cj - fz.ej) / ck;

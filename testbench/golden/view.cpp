@@ -167,19 +167,20 @@ bool rays_share_one_axis(const ViewSpec& v, const std::array<int, 3>& dims) {
 
 }  // namespace
 
-Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
-                        int slots_below, int slots_above) {
+namespace {
+
+// The projection of the view: rotation, image scale or focal length, the object -> image matrix
+// and the viewing direction. A perspective eye inside the bounding sphere is refused unless
+// `inside_sphere` (then the focal length fits the bounding box's corners in front of the eye, at
+// most a 120-degree field of view).
+void set_projection(Factorization& fz, const ViewSpec& v, const std::array<int, 3>& dims, const std::string& file,
+                    bool inside_sphere) {
   for (double x : {v.yaw, v.pitch, v.distance})
     if (!std::isfinite(x)) throw InputError(file, "view", "yaw, pitch and distance must be finite numbers");
   if (v.image_w < 1 || v.image_h < 1 || v.image_w > 16384 || v.image_h > 16384)
     throw InputError(file, "view.image", "image size must be in 1..16384");
-
-  Factorization fz;
   fz.perspective = v.perspective;
   fz.dims = dims;
-  fz.phi = phi;
-  fz.slots_below = slots_below;
-  fz.slots_above = slots_above;
   const double yaw = v.yaw * kPi / 180, pitch = v.pitch * kPi / 180;
   const Mat3 Ry = {{{std::cos(yaw), 0, std::sin(yaw)}, {0, 1, 0}, {-std::sin(yaw), 0, std::cos(yaw)}}};
   const Mat3 Rx = {{{1, 0, 0}, {0, std::cos(pitch), -std::sin(pitch)}, {0, std::sin(pitch), std::cos(pitch)}}};
@@ -209,9 +210,23 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
     if (!(v.distance > 0)) throw InputError(file, "view.distance", "must be positive for a perspective view");
     fz.D = v.distance * largest;
     const double r = diag / 2.0;
-    if (fz.D <= r * 1.0001)
-      throw InputError(file, "view.distance", "the eye is inside the volume's bounding sphere");
-    fz.f = half / std::tan(std::asin(r / fz.D));
+    if (fz.D > r * 1.0001) {
+      fz.f = half / std::tan(std::asin(r / fz.D));
+    } else {
+      if (!inside_sphere) throw InputError(file, "view.distance", "the eye is inside the volume's bounding sphere");
+      // the corners in front of the eye fit the image, up to a 120-degree field of view
+      double t = 0;
+      bool behind = false;
+      for (int cn = 0; cn < 8; ++cn) {
+        Vec3 p{};
+        for (int a = 0; a < 3; ++a) p[a] = ((cn >> a) & 1 ? dims[a] - 0.5 : -0.5) - c[a];
+        const Vec3 q = apply(fz.R, p);
+        if (q[2] + fz.D <= 1e-9) behind = true;
+        else t = std::max(t, std::max(std::fabs(q[0]), std::fabs(q[1])) / (q[2] + fz.D));
+      }
+      const double t_max = std::tan(60 * kPi / 180);
+      fz.f = half / (behind ? t_max : std::min(t, t_max));
+    }
     // x w = f q_x + cx (q_z + D), w = q_z + D, q = R p - R c
     for (int a = 0; a < 3; ++a) {
       fz.view[0][a] = fz.f * fz.R[0][a] + fz.cx * fz.R[2][a];
@@ -224,19 +239,82 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
     const Vec3 e = fz.eye_object();
     fz.view_dir = {c[0] - e[0], c[1] - e[1], c[2] - e[2]};
   }
+}
+
+// The sheared frame of principal axis k (mirrored: slice 0 on its high side).
+void set_axis(Factorization& fz, int k, bool mirror) {
+  fz.axis_k = k;
+  fz.axis_i = (k + 1) % 3;
+  fz.axis_j = (k + 2) % 3;
+  fz.mirror_k = mirror;
+  fz.Ni = fz.dims[fz.axis_i];
+  fz.Nj = fz.dims[fz.axis_j];
+  fz.Nk = fz.dims[fz.axis_k];
+  if (fz.perspective) {
+    const Vec3 e = fz.to_sheared(fz.eye_object());
+    fz.ei = e[0];
+    fz.ej = e[1];
+    fz.k0 = e[2];
+  }
+}
+
+// T: the smallest offset >= -mn with T = -phi - shift (mod 1), shift the anchor slice's.
+double anchored(double mn, double phi, double shift) {
+  const double f = -phi - shift;
+  return f + std::ceil(-mn - f - 1e-9);
+}
+
+// The 2D warp: base pixel (u, w) -> sheared point (u - Ti, w - Tj, k_first) -> object -> image.
+void set_warp(Factorization& fz) {
+  // object = O + u * Eu + w * Ew
+  const Vec3 O = fz.to_object({-fz.Ti, -fz.Tj, double(fz.k_first)});
+  Vec3 Eu{}, Ew{};
+  Eu[fz.axis_i] = 1;
+  Ew[fz.axis_j] = 1;
+  for (int row = 0; row < 3; ++row) {
+    const auto& P = fz.view[row];
+    fz.warp[row][0] = P[0] * Eu[0] + P[1] * Eu[1] + P[2] * Eu[2];
+    fz.warp[row][1] = P[0] * Ew[0] + P[1] * Ew[1] + P[2] * Ew[2];
+    fz.warp[row][2] = P[0] * O[0] + P[1] * O[1] + P[2] * O[2] + P[3];
+  }
+}
+
+}  // namespace
+
+Vec3 ray_direction(const Factorization& fz, double x, double y) {
+  if (!fz.perspective) return apply_t(fz.R, {0, 0, 1});
+  return apply_t(fz.R, {(x - fz.cx) / fz.f, (y - fz.cy) / fz.f, 1});
+}
+
+bool owns_ray(const Factorization& fz, double x, double y) {
+  if (fz.parts <= 1) return true;
+  const Vec3 d = ray_direction(fz, x, y);
+  int k = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(d[a]) > std::fabs(d[k])) k = a;
+  return k == fz.axis_k && (d[k] < 0) == fz.mirror_k;
+}
+
+int ray_part(const std::vector<Factorization>& parts, double x, double y) {
+  for (size_t n = 0; n < parts.size(); ++n)
+    if (owns_ray(parts[n], x, y)) return int(n);
+  return -1;
+}
+
+Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
+                        int slots_below, int slots_above) {
+  Factorization fz;
+  set_projection(fz, v, dims, file, false);
+  fz.phi = phi;
+  fz.slots_below = slots_below;
+  fz.slots_above = slots_above;
 
   // Principal axis and slice order.
   const Vec3& d = fz.view_dir;
   int k = 0;
   for (int a = 1; a < 3; ++a)
     if (std::fabs(d[a]) > std::fabs(d[k])) k = a;
-  fz.axis_k = k;
-  fz.axis_i = (k + 1) % 3;
-  fz.axis_j = (k + 2) % 3;
-  fz.mirror_k = d[k] < 0;
-  fz.Ni = dims[fz.axis_i];
-  fz.Nj = dims[fz.axis_j];
-  fz.Nk = dims[fz.axis_k];
+  set_axis(fz, k, d[k] < 0);
 
   // Projected cell extremes (the served slots' cells span [phi - below, N + above + phi) along i
   // and j).
@@ -256,10 +334,6 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
       for (double i : {c_lo, fz.Ni + c_add})
         for (double j : {c_lo, fz.Nj + c_add}) extend(i + fz.si * kk, j + fz.sj * kk);
   } else {
-    const Vec3 e = fz.to_sheared(fz.eye_object());
-    fz.ei = e[0];
-    fz.ej = e[1];
-    fz.k0 = e[2];
     // Every ray must share the principal axis: for all corners, the k-component of the
     // direction from the eye is positive and the largest.
     for (int kk : {0, fz.Nk - 1})
@@ -280,29 +354,98 @@ Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, 
   // perspective: slice 0, the base plane itself. Moving the volume by whole voxels along i or j
   // then moves the base plane by whole pixels. T is the smallest offset >= -min with
   // T = -phi - s k_a (mod 1), s k_a the anchor slice's shift.
-  auto anchored = [&](double mn, double shift) {
-    const double f = -phi - shift;
-    return f + std::ceil(-mn - f - 1e-9);
-  };
   const double ki = fz.perspective || fz.si >= 0 ? 0 : fz.Nk - 1, kj = fz.perspective || fz.sj >= 0 ? 0 : fz.Nk - 1;
-  fz.Ti = anchored(umin, fz.perspective ? 0 : fz.si * ki);
-  fz.Tj = anchored(wmin, fz.perspective ? 0 : fz.sj * kj);
+  fz.Ti = anchored(umin, phi, fz.perspective ? 0 : fz.si * ki);
+  fz.Tj = anchored(wmin, phi, fz.perspective ? 0 : fz.sj * kj);
   fz.base_w = static_cast<int>(std::ceil(umax + fz.Ti - 1e-9));
   fz.base_h = static_cast<int>(std::ceil(wmax + fz.Tj - 1e-9));
-
-  // 2D warp: base pixel (u, w) -> sheared point (u - Ti, w - Tj, 0) -> object -> image.
-  // object = O + u * Eu + w * Ew
-  const Vec3 O = fz.to_object({-fz.Ti, -fz.Tj, 0});
-  Vec3 Eu{}, Ew{};
-  Eu[fz.axis_i] = 1;
-  Ew[fz.axis_j] = 1;
-  for (int row = 0; row < 3; ++row) {
-    const auto& P = fz.view[row];
-    fz.warp[row][0] = P[0] * Eu[0] + P[1] * Eu[1] + P[2] * Eu[2];
-    fz.warp[row][1] = P[0] * Ew[0] + P[1] * Ew[1] + P[2] * Ew[2];
-    fz.warp[row][2] = P[0] * O[0] + P[1] * O[1] + P[2] * O[2] + P[3];
-  }
+  set_warp(fz);
   return fz;
+}
+
+std::vector<Factorization> factorize_view(const ViewSpec& v, std::array<int, 3> dims, double phi,
+                                          const std::string& file, int slots_below, int slots_above) {
+  Factorization base;
+  set_projection(base, v, dims, file, true);
+  const double r = std::sqrt(double(dims[0]) * dims[0] + double(dims[1]) * dims[1] + double(dims[2]) * dims[2]) / 2;
+  if (!v.perspective || (base.D > r * 1.0001 && rays_share_one_axis(v, dims)))
+    return {factorize(v, dims, phi, file, slots_below, slots_above)};
+
+  // The eye must be outside the volume's box [-1/2, N - 1/2] along some axis.
+  const Vec3 e = base.eye_object();
+  bool outside = false;
+  for (int a = 0; a < 3; ++a) outside |= e[a] < -0.5 || e[a] > dims[a] - 0.5;
+  if (!outside) {
+    // the eye is at c - D d (d the unit viewing direction): outside once D d_a > dims_a / 2 for some a
+    const Vec3& d = base.view_dir;
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double dmin = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+      if (std::fabs(d[a]) > 1e-12 * len) dmin = std::min(dmin, dims[a] / 2.0 / (std::fabs(d[a]) / len));
+    const double largest = std::max({dims[0], dims[1], dims[2]});
+    std::ostringstream os;
+    os << "the eye is inside or on the volume's bounding box (distance " << v.distance << " at yaw " << v.yaw
+       << ", pitch " << v.pitch << "): view.distance must be greater than "
+       << std::ceil(dmin / largest * 1000) / 1000 << " here";
+    throw InputError(file, "view.distance", os.str());
+  }
+
+  // The parts: every principal axis and direction an image pixel's ray has.
+  bool used[3][2] = {{false, false}, {false, false}, {false, false}};
+  for (int y = 0; y < v.image_h; ++y)
+    for (int x = 0; x < v.image_w; ++x) {
+      const Vec3 d = ray_direction(base, x, y);
+      int k = 0;
+      for (int a = 1; a < 3; ++a)
+        if (std::fabs(d[a]) > std::fabs(d[k])) k = a;
+      used[k][d[k] < 0] = true;
+    }
+  std::vector<Factorization> parts;
+  const double c_lo = phi - slots_below, c_add = phi + slots_above;
+  for (int k = 0; k < 3; ++k)
+    for (int m = 0; m < 2; ++m) {
+      if (!used[k][m]) continue;
+      Factorization fz = base;
+      fz.phi = phi;
+      fz.slots_below = slots_below;
+      fz.slots_above = slots_above;
+      set_axis(fz, k, m == 1);
+      // the first slice past the eye's plane; none: the part's rays leave the volume behind
+      fz.k_first = std::max(0, int(std::floor(fz.k0)) + 1);
+      if (fz.k_first > fz.Nk - 1) continue;
+      const double h = fz.k_first - fz.k0;  // > 0
+      // its rays on slice k_first: |i - ei| <= h, |j - ej| <= h, and one pixel more (the apron)
+      double umin = fz.ei - h - 1, umax = fz.ei + h + 1, wmin = fz.ej - h - 1, wmax = fz.ej + h + 1;
+      // ... that the served cells of slices k_first .. N_k - 1 project into
+      double vu0 = std::numeric_limits<double>::infinity(), vu1 = -vu0, vw0 = vu0, vw1 = -vu0;
+      for (int kk : {fz.k_first, fz.Nk - 1}) {
+        const double sg = fz.sigma(kk);
+        for (double i : {c_lo, fz.Ni + c_add}) {
+          const double u = fz.ei + (i - fz.ei) / sg;
+          vu0 = std::min(vu0, u), vu1 = std::max(vu1, u);
+        }
+        for (double j : {c_lo, fz.Nj + c_add}) {
+          const double w = fz.ej + (j - fz.ej) / sg;
+          vw0 = std::min(vw0, w), vw1 = std::max(vw1, w);
+        }
+      }
+      umin = std::max(umin, vu0), umax = std::min(umax, vu1);
+      wmin = std::max(wmin, vw0), wmax = std::min(wmax, vw1);
+      if (!(umin < umax && wmin < wmax)) continue;
+      fz.Ti = anchored(umin, phi, 0);
+      fz.Tj = anchored(wmin, phi, 0);
+      fz.base_w = static_cast<int>(std::ceil(umax + fz.Ti - 1e-9));
+      fz.base_h = static_cast<int>(std::ceil(wmax + fz.Tj - 1e-9));
+      if (fz.base_w < 1 || fz.base_h < 1) continue;
+      set_warp(fz);
+      parts.push_back(fz);
+    }
+  for (size_t n = 0; n < parts.size(); ++n) {
+    parts[n].part = int(n);
+    parts[n].parts = int(parts.size());
+  }
+  if (parts.empty()) throw InputError(file, "view.distance", "no ray of the image meets the volume");
+  return parts;
 }
 
 }  // namespace ppconv

@@ -16,6 +16,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <vector>
 
 namespace ppconv {
 
@@ -47,7 +48,17 @@ struct Factorization {
   Mat3 warp{};                 // base plane (u, w, 1) -> image (x w, y w, w)
   Vec3 view_dir{};             // object-space viewing direction (eye to centre)
 
-  double sigma(int k) const { return perspective ? 1.0 - k / k0 : 1.0; }
+  // A part of a view whose rays span several principal axes (factorize_view): part `part` of
+  // `parts`, the rays whose principal axis is axis_k, in the direction mirror_k gives. Its first
+  // slice k_first is the first one past the eye's plane (0 unless the eye lies between the
+  // volume's faces along k); the base plane lies on it, and the slices before it carry no samples.
+  int part = 0, parts = 1;
+  int k_first = 0;
+
+  double sigma(int k) const {
+    if (!perspective) return 1.0;
+    return k_first == 0 ? 1.0 - k / k0 : (k - k0) / (k_first - k0);
+  }
   double sigma_max() const { return sigma(Nk - 1); }
   double A(int k) const { return sigma(k); }
   double Bi(int k) const;
@@ -66,6 +77,13 @@ struct Factorization {
   double D = 0, f = 0, s = 0, cx = 0, cy = 0;
 };
 
+// Whether this part renders the ray of image point (x, y): its principal axis (the largest
+// component of its object-space direction; a tie goes to the lower axis) and direction are the
+// part's. A single-part factorisation owns every ray.
+bool owns_ray(const Factorization& fz, double x, double y);
+// The object-space direction of the ray through image point (x, y) (perspective: from the eye).
+Vec3 ray_direction(const Factorization& fz, double x, double y);
+
 // Factorises the view for a volume. phi is the kernel's cell anchor. The base plane covers the
 // cells of the slots served along i and j, [-slots_below, N - 1 + slots_above] (0, 0: the
 // paper's slots, those in the volume; the kernel's above and below: the border slots, every
@@ -75,6 +93,19 @@ struct Factorization {
 // the volume, i.e. when the rays do not all share one principal axis.
 Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
                         int slots_below = 0, int slots_above = 0);
+
+// The view as one or more parts (ARCHITECTURE.md §2.3). One part, equal to factorize()'s, when
+// every ray shares one principal axis; otherwise (a perspective eye near the volume or off its
+// axes) one part per principal axis and direction that an image pixel's ray has, each with its
+// own factorisation, slice order and base plane: the rectangle of its rays on its first slice
+// (those whose principal axis is its own, and a one-pixel apron beyond the seams, so that the
+// warp has whole footprints there) that the served cells project into. Throws InputError when
+// the eye is inside or on the volume's bounding box.
+std::vector<Factorization> factorize_view(const ViewSpec& v, std::array<int, 3> dims, double phi,
+                                          const std::string& file, int slots_below = 0, int slots_above = 0);
+// The part that renders the ray of image pixel (x, y), or -1 when none does (a ray that meets no
+// served cell's part).
+int ray_part(const std::vector<Factorization>& parts, double x, double y);
 
 Mat3 invert(const Mat3& m);
 

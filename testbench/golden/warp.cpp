@@ -3,7 +3,9 @@
 // interpolation of the premultiplied base-plane image, zero outside it.
 #include "golden/shearwarp.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace ppconv {
 
@@ -28,6 +30,37 @@ Image warp_to_final(const Image& base, const Factorization& fz, int width, int h
       for (int ch = 0; ch < 4; ++ch)
         o[ch] = (a[ch] * (1 - fu) + b[ch] * fu) * (1 - fw) + (c[ch] * (1 - fu) + d[ch] * fu) * fw;
     }
+  return out;
+}
+
+Image warp_parts_to_final(const std::vector<Image>& bases, const std::vector<Factorization>& parts, int width,
+                          int height) {
+  if (bases.size() != parts.size()) throw std::logic_error("warp_parts_to_final: one base plane per part");
+  if (parts.size() == 1) return warp_to_final(bases[0], parts[0], width, height);
+  // each part's warp, then every pixel from the part that owns its ray (the apron beyond each
+  // seam gives the pixels next to it whole footprints)
+  std::vector<Image> warped;
+  for (size_t n = 0; n < parts.size(); ++n) warped.push_back(warp_to_final(bases[n], parts[n], width, height));
+  Image out(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const int n = ray_part(parts, x, y);
+      if (n >= 0) out.at(x, y) = warped[size_t(n)].at(x, y);
+    }
+  return out;
+}
+
+Image baseplane_mosaic(const std::vector<Image>& bases) {
+  if (bases.size() == 1) return bases[0];
+  int w = 0, h = 0;
+  for (const Image& b : bases) w += b.width + (w ? 1 : 0), h = std::max(h, b.height);
+  Image out(std::max(1, w), std::max(1, h));
+  int x0 = 0;
+  for (const Image& b : bases) {
+    for (int y = 0; y < b.height; ++y)
+      for (int x = 0; x < b.width; ++x) out.at(x0 + x, y) = b.at(x, y);
+    x0 += b.width + 1;
+  }
   return out;
 }
 

@@ -370,12 +370,32 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
 CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) { return run_cycle_frames({&p}, opt); }
 
 RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
-  const CycleResult c = run_cycle_level(p, opt);
+  // a view of several parts: one frame per part, in sequence, in one elaboration
+  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
+  std::vector<const Prepared*> frames;
+  for (const Prepared& f : parts) frames.push_back(&f);
+  if (frames.empty()) frames.push_back(&p);
+  const CycleResult c = run_cycle_frames(frames, opt);
   const CycleFrame& f = c.frame();
   RenderRun r;
   r.baseplane = f.baseplane;
   r.samples = f.samples;
   r.cycles = f.cycles;
+  if (p.multi_part()) {
+    nlohmann::json passes = nlohmann::json::array();
+    long total = 0;
+    uint64_t samples = 0;
+    for (const CycleFrame& o : c.frames) {
+      r.part_baseplanes.push_back(o.baseplane);
+      passes.push_back({{"cycles", o.cycles}, {"register_write_cycles", o.register_write_cycles},
+                        {"read_cycles", o.read_cycles}, {"samples", o.samples}});
+      total += o.cycles;
+      samples += o.samples;
+    }
+    r.cycles = total;
+    r.samples = samples;
+    r.extra["passes"] = passes;
+  }
   r.wall_s = c.wall_s;
   r.extra["frame"] = {{"register_write_cycles", f.register_write_cycles},
                       {"stream_cycles", f.stream_cycles},
@@ -393,7 +413,7 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
                             {"first_mismatch", c.first_mismatch}};
   r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
   r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
-  r.extra["sim_cycles_per_s"] = c.sim_s > 0 ? double(f.cycles) / c.sim_s : 0.0;
+  r.extra["sim_cycles_per_s"] = c.sim_s > 0 ? double(*r.cycles) / c.sim_s : 0.0;
   r.extra["resources"] = c.resources;
   if (!c.rtl_config.empty()) {
     r.extra["rtl"] = {{"configuration", c.rtl_config},

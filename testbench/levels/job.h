@@ -3,6 +3,7 @@
 // (frontend/render.h) makes one from a scene.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "golden/options.h"
 #include "golden/transfer.h"
@@ -19,9 +20,17 @@ struct Prepared {
   TransferFunction transfer;
   ViewSpec view;
   RenderOptions render;     // the golden renderers' options
-  Factorization fz;
+  Factorization fz;  // the view's factorisation: its first part when it has several
+  // The view's parts (golden/view.h factorize_view): one (fz), or one per principal axis and
+  // direction its rays have, each rendered as a frame of its own and warped and merged.
+  std::vector<Factorization> parts;
   Config cfg;
+
+  bool multi_part() const { return parts.size() > 1; }
 };
+
+// One frame per part of the view: copies of `p` whose fz is the part (the same volume).
+std::vector<Prepared> part_frames(const Prepared& p);
 
 // The frame's register writes for a core built with `params` (the host's driver), with a fault of
 // the catalogue; a driver refusal is an InputError naming the scene and its field.

@@ -17,11 +17,71 @@ const std::vector<std::string>& available_levels() {
   return levels;
 }
 
+std::vector<Prepared> part_frames(const Prepared& p) {
+  std::vector<Prepared> out;
+  if (!p.multi_part()) {
+    out.push_back(p);
+    return out;
+  }
+  for (const Factorization& f : p.parts) {
+    out.push_back(p);
+    out.back().fz = f;
+  }
+  return out;
+}
+
+nlohmann::json parts_report(const Prepared& p) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const Factorization& f : p.parts)
+    parts.push_back({{"principal_axis", std::string(1, "xyz"[f.axis_k])},
+                     {"mirrored", f.mirror_k},
+                     {"first_slice", f.k_first},
+                     {"slices", f.Nk - f.k_first},
+                     {"sigma_max", f.sigma_max()},
+                     {"baseplane", {f.base_w, f.base_h}},
+                     {"frame_voxels", p.cfg.frame_voxels(f)}});
+  return parts;
+}
+
+namespace {
+
+// golden-float of every part of the view (the empty-space map built once for the frame)
+ShearWarpResult golden_float_parts(const Prepared& p, const RenderOptions& ro, int threads, const SkipMap* skip,
+                                   std::vector<Image>* bases) {
+  ShearWarpResult total;
+  for (const Factorization& f : p.parts) {
+    auto res = shearwarp_float(p.volume, f, p.cfg.kernel, p.transfer, ro, threads, skip);
+    total.samples += res.samples;
+    total.sums += res.sums;
+    bases->push_back(std::move(res.baseplane));
+  }
+  return total;
+}
+
+}  // namespace
+
 RenderRun render_level(const Prepared& p, const std::string& level, const LevelOptions& opt) {
   RenderRun r;
   const int threads = opt.threads;
   const auto t0 = std::chrono::steady_clock::now();
-  if (level == "golden-float") {
+  if (p.multi_part() && level == "golden-float") {
+    SkipMap skip;
+    if (p.render.empty_space_skipping)
+      skip = SkipMap::build(MinMaxBricks::build(p.volume), p.volume, p.transfer, p.cfg.kernel, p.render);
+    const auto res = golden_float_parts(p, p.render, threads, p.render.empty_space_skipping ? &skip : nullptr,
+                                        &r.part_baseplanes);
+    r.samples = res.samples;
+    r.extra["golden_float"] = {{"empty_space_skipping", p.render.empty_space_skipping},
+                               {"early_termination", p.render.early_termination},
+                               {"exact", p.render.early_termination >= 1.0},
+                               {"sums", res.sums}};
+  } else if (p.multi_part() && level == "golden-fixed") {
+    for (const Factorization& f : p.parts) {
+      auto res = shearwarp_fixed(p.volume, f, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+      r.samples += res.samples;
+      r.part_baseplanes.push_back(std::move(res.baseplane));
+    }
+  } else if (level == "golden-float") {
     // the empty-space map, built once for the frame (its time is part of wall_s)
     SkipMap skip;
     double skip_s = 0;
@@ -65,6 +125,13 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     throw InputError("--level", "level", "unknown or unavailable level '" + level + "'");
   }
   r.level = level;
+  if (p.multi_part()) r.extra["parts"] = parts_report(p);
+  if (!r.part_baseplanes.empty()) {
+    // a view of several parts: each warped, every pixel from the part that owns its ray
+    if (r.final_image.width == 0)
+      r.final_image = warp_parts_to_final(r.part_baseplanes, p.parts, p.view.image_w, p.view.image_h);
+    r.baseplane = baseplane_mosaic(r.part_baseplanes);
+  }
   if (r.final_image.width == 0) r.final_image = warp_to_final(r.baseplane, p.fz, p.view.image_w, p.view.image_h);
   if (r.wall_s == 0) r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opt.compare) {
@@ -73,6 +140,10 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     exact.early_termination = 1.0;
     if (level == "golden-float" && p.render.early_termination >= 1.0) {
       r.vs_float = compare_images(r.final_image, r.final_image);
+    } else if (p.multi_part()) {
+      std::vector<Image> bases;
+      golden_float_parts(p, exact, threads, nullptr, &bases);
+      r.vs_float = compare_images(r.final_image, warp_parts_to_final(bases, p.parts, p.view.image_w, p.view.image_h));
     } else {
       auto ref = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, exact, threads);
       r.vs_float = compare_images(r.final_image, warp_to_final(ref.baseplane, p.fz, p.view.image_w, p.view.image_h));

@@ -21,7 +21,8 @@ struct RenderRun {
   std::optional<long> cycles;          // simulated cycles (tlm, cycle, rtl)
   nlohmann::json extra = nlohmann::json::object();  // level-specific report fields (merged)
   std::optional<std::string> failure;  // a cross-check mismatch: the run failed
-  Image baseplane, final_image;
+  Image baseplane, final_image;  // (a view of several parts: baseplane is their mosaic)
+  std::vector<Image> part_baseplanes;  // a view of several parts: each part's base plane
   uint64_t samples = 0;
   double wall_s = 0;
   std::optional<ImageError> vs_float;  // final image against golden-float's
@@ -43,5 +44,8 @@ inline RenderRun render_level(const Prepared& p, const std::string& level, bool 
 }
 
 uint64_t peak_rss_bytes();
+
+// The report's "parts" of a view of several parts: each part's axis, order, slices, base plane.
+nlohmann::json parts_report(const Prepared& p);
 
 }  // namespace ppconv

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 
 #include "driver/driver.h"
 #include "golden/error.h"
@@ -22,16 +23,19 @@ namespace {
 
 using namespace hw;
 
-// The tlm level's host: writes the frame's registers through the register target, one T_m each,
-// then starts the frame and waits for its end.
+// The tlm level's host: for each frame (a view's parts run as frames in sequence) writes the
+// frame's registers through the register target, one T_m each, then starts the frame and waits
+// for its end, where `on_end` takes its base plane.
 class TlmHost : public sc_core::sc_module {
  public:
   tlm_utils::simple_initiator_socket<TlmHost> socket{"socket"};
-  TlmHost(sc_core::sc_module_name n, const FrameProgram& prog, TlmTop& top) : sc_module(n), prog_(prog), top_(top) {
+  TlmHost(sc_core::sc_module_name n, const std::vector<FrameProgram>& progs, TlmTop& top)
+      : sc_module(n), progs_(progs), top_(top) {
     SC_HAS_PROCESS(TlmHost);
     SC_THREAD(run);
   }
-  sc_core::sc_time start_time = sc_core::SC_ZERO_TIME;
+  std::vector<sc_core::sc_time> write_time, start_time;  // per frame: its first write, its frame_start
+  std::function<void(size_t frame)> on_end;
   bool failed = false;
 
  private:
@@ -53,21 +57,27 @@ class TlmHost : public sc_core::sc_module {
       qk.set(d);
       if (t.is_response_error()) failed = true;
     };
-    for (const auto& [addr, value] : prog_.writes) write(uint64_t(addr) * 8, value);
-    start_time = sc_core::sc_time_stamp() + qk.get_local_time();
-    write(kFrameStartAddress, 1);
-    qk.sync();
-    wait(top_.address_generator->frame_done());
+    for (size_t f = 0; f < progs_.size(); ++f) {
+      write_time.push_back(sc_core::sc_time_stamp() + qk.get_local_time());
+      for (const auto& [addr, value] : progs_[f].writes) write(uint64_t(addr) * 8, value);
+      start_time.push_back(sc_core::sc_time_stamp() + qk.get_local_time());
+      write(kFrameStartAddress, 1);
+      qk.sync();
+      wait(top_.address_generator->frame_done());
+      qk.reset();
+      if (on_end) on_end(f);
+    }
     sc_core::sc_stop();
   }
-  const FrameProgram& prog_;
+  const std::vector<FrameProgram>& progs_;
   TlmTop& top_;
 };
 
 }  // namespace
 
-TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
+TlmResult run_tlm_frames(const std::vector<const Prepared*>& frames, const TlmOptions& opt) {
   TlmResult r;
+  const Prepared& p = *frames.front();
   const auto t0 = std::chrono::steady_clock::now();
   if (p.cfg.M > kMaxTaps)
     throw InputError(p.source, p.cfg.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
@@ -77,13 +87,18 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
       throw InputError(f.name, "--fault", "the fault hits a block the tlm level does not have (the cycle level has it)");
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   const CoreParams& params = p.cfg.core;
-  const FrameProgram prog = program_scene(p, params, opt.fault);
+  std::vector<FrameProgram> progs;
+  size_t base_words = 1;
+  for (const Prepared* f : frames) {
+    progs.push_back(program_scene(*f, params, opt.fault));
+    base_words = std::max(base_words, size_t(f->fz.base_w) * size_t(f->fz.base_h));
+  }
   const sc_core::sc_time tm(p.cfg.memory_cycle_ns, sc_core::SC_NS);
   const size_t bank_words = size_t(p.cfg.layout.bank_words());
   TlmTopOptions to;
   to.threads = opt.threads;
   to.timing_only = opt.timing_only;
-  TlmTop top("tlm_top", params, bank_words, opt.timing_only ? 1 : size_t(p.fz.base_w) * size_t(p.fz.base_h), tm,
+  TlmTop top("tlm_top", params, bank_words, opt.timing_only ? 1 : base_words, tm,
              TlmBank::word_bytes_for(p.volume.bits), to);
   // The host's load over the banks' debug ports: the driver's layout, one transfer per bank.
   if (!opt.timing_only) {
@@ -94,15 +109,44 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
     for (int n = 0; n < params.Np; ++n) top.write_words(n, 0, words[size_t(n)].data(), bank_words);
   }
   for (const auto& pk : opt.pokes) top.poke(pk.bank, pk.index, pk.value);
-  TlmHost host("host", prog, top);
+  TlmHost host("host", progs, top);
   host.socket.bind(top.registers.socket);
+  const auto& ag = *top.address_generator;
+  const auto& cv = *top.convolution;
+  host.on_end = [&](size_t f) {
+    TlmFrame o;
+    const int w = frames[f]->fz.base_w, h = frames[f]->fz.base_h;
+    if (!opt.timing_only) {
+      Image img(w, h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const Accum& a = top.baseplane.at(x, y);
+          auto& px = img.px[size_t(y) * size_t(w) + size_t(x)];
+          px[0] = float(std::ldexp(double(a.r), -params.fmt.color_bits));
+          px[1] = float(std::ldexp(double(a.g), -params.fmt.color_bits));
+          px[2] = float(std::ldexp(double(a.b), -params.fmt.color_bits));
+          px[3] = float(std::ldexp(double(a.a), -params.fmt.alpha_bits));
+        }
+      o.baseplane = std::move(img);
+    }
+    o.samples = cv.samples();
+    o.cycles_estimate = std::lround((ag.frame_end() - host.write_time[f]) / tm);
+    o.register_write_cycles = std::lround((host.start_time[f] - host.write_time[f]) / tm) + 1;
+    o.stream_cycles = o.cycles_estimate - o.register_write_cycles;
+    o.reads = ag.read_cycles();
+    o.preamble = ag.preamble_cycles();
+    o.latency = o.stream_cycles - o.reads;
+    r.frames.push_back(std::move(o));
+  };
   const auto t1 = std::chrono::steady_clock::now();
   try {
     // sc_start in steps of simulated time (each about 50 ms of wall time; the quantum is a slice),
     // the progress line between them, as the cycle level does; whatever is left of the frame past
     // the cycle level's bound on it runs as one sc_start, as it would without the steps
-    long bound = long(prog.writes.size()) + 2 + prog.get(PREAMBLE) + prog.read_cycles() + 64 +
-                 3L * params.M * (1 + params.k_delay_capacity + params.j_delay_capacity);
+    long bound = 0;
+    for (const FrameProgram& prog : progs)
+      bound += long(prog.writes.size()) + 2 + prog.get(PREAMBLE) + prog.read_cycles() + 64 +
+               3L * params.M * (1 + params.k_delay_capacity + params.j_delay_capacity);
     Progress progress("tlm", "cycles", uint64_t(bound), opt.progress);
     const char* warn_env = std::getenv("PPCONV_WARN_AFTER_S");
     progress.warn_if_longer_than(warn_env && *warn_env ? std::atof(warn_env) : 60.0);
@@ -127,32 +171,22 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   const auto t2 = std::chrono::steady_clock::now();
   r.elaborate_s = std::chrono::duration<double>(t1 - t0).count();
   r.simulate_s = std::chrono::duration<double>(t2 - t1).count();
-  const auto& ag = *top.address_generator;
-  const auto& cv = *top.convolution;
-  if (!opt.timing_only) {
-    const int w = p.fz.base_w, h = p.fz.base_h;
-    Image img(w, h);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const Accum& a = top.baseplane.at(x, y);
-        auto& px = img.px[size_t(y) * size_t(w) + size_t(x)];
-        px[0] = float(std::ldexp(double(a.r), -params.fmt.color_bits));
-        px[1] = float(std::ldexp(double(a.g), -params.fmt.color_bits));
-        px[2] = float(std::ldexp(double(a.b), -params.fmt.color_bits));
-        px[3] = float(std::ldexp(double(a.a), -params.fmt.alpha_bits));
-      }
-    r.baseplane = std::move(img);
+  if (!r.frames.empty()) {
+    // the first frame's figures (a single frame's); the frame's cycles: every part's
+    const TlmFrame& f0 = r.frames.front();
+    r.baseplane = f0.baseplane;
+    r.register_write_cycles = f0.register_write_cycles;
+    r.reads = f0.reads;
+    r.preamble = f0.preamble;
+    r.samples = 0;
+    r.cycles_estimate = 0;
+    for (const TlmFrame& f : r.frames) r.samples += f.samples, r.cycles_estimate += f.cycles_estimate;
+    r.stream_cycles = f0.stream_cycles;
+    r.latency = f0.latency;
   }
-  r.samples = cv.samples();
   r.memory_cycle_ns = p.cfg.memory_cycle_ns;
   r.quantum_ns = ag.quantum().to_seconds() * 1e9;
   r.threads = cv.threads();
-  r.cycles_estimate = std::lround(ag.frame_end() / tm);
-  r.register_write_cycles = std::lround(host.start_time / tm) + 1;
-  r.stream_cycles = r.cycles_estimate - r.register_write_cycles;
-  r.reads = ag.read_cycles();
-  r.preamble = ag.preamble_cycles();
-  r.latency = r.stream_cycles - r.reads;
   r.register_transactions = top.registers.writes() + 1;
   r.bank_transactions = ag.bank_transactions();
   r.row_transactions = ag.row_transactions();
@@ -162,7 +196,7 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   for (const auto& b : top.bank) r.words_read += b.words_read();
   r.bank_words = bank_words;
   r.loaded_bytes = top.loaded_bytes();
-  r.frame_done = ag.done() && cv.frame_done();
+  r.frame_done = ag.done() && cv.frame_done() && r.frames.size() == frames.size();
   if (host.failed && r.failure.empty()) r.failure = "a register write was refused";
   if (r.failure.empty() && !r.frame_done) r.failure = "the frame did not finish";
   r.sc_errors = sc_core::sc_report_handler::get_count(sc_core::SC_ERROR);
@@ -171,10 +205,25 @@ TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) {
   return r;
 }
 
+TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) { return run_tlm_frames({&p}, opt); }
+
 RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
-  const TlmResult t = run_tlm_level(p, opt);
+  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
+  std::vector<const Prepared*> frames;
+  for (const Prepared& f : parts) frames.push_back(&f);
+  if (frames.empty()) frames.push_back(&p);
+  const TlmResult t = run_tlm_frames(frames, opt);
   RenderRun r;
   r.baseplane = t.baseplane;
+  if (p.multi_part()) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const TlmFrame& f : t.frames) {
+      r.part_baseplanes.push_back(f.baseplane);
+      passes.push_back({{"cycles", f.cycles_estimate}, {"register_write_cycles", f.register_write_cycles},
+                        {"read_cycles", f.reads}, {"samples", f.samples}});
+    }
+    r.extra["passes"] = passes;
+  }
   r.samples = t.samples;
   r.cycles = t.cycles_estimate;
   r.wall_s = t.wall_s;
@@ -201,9 +250,16 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
                     {"verified", "test_tlm compares the estimate with the cycle level's measured count"}};
   // Cross-check against golden-fixed (timed apart: not part of the level's wall time).
   const auto t0 = std::chrono::steady_clock::now();
-  const auto gold = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
-  const ImageError e = compare_images(t.baseplane, gold.baseplane);
-  const bool exact = e.max_abs == 0 && gold.samples == t.samples;
+  ShearWarpResult gold;
+  ImageError e;
+  bool exact = t.frames.size() == frames.size();
+  for (size_t f = 0; f < frames.size() && f < t.frames.size(); ++f) {
+    const auto g = shearwarp_fixed(p.volume, frames[f]->fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+    const ImageError ef = compare_images(t.frames[f].baseplane, g.baseplane);
+    exact = exact && ef.max_abs == 0 && g.samples == t.frames[f].samples;
+    e.max_abs = std::max(e.max_abs, ef.max_abs);
+    gold.samples += g.samples;
+  }
   r.extra["cross_check"] = {{"against", "golden-fixed"},
                             {"observation", "every base-plane pixel and the sample count"},
                             {"result", exact ? "bit-exact" : "mismatch"},

@@ -36,7 +36,15 @@ struct TlmOptions {
   std::vector<Poke> pokes;
 };
 
+// One frame of a run (a part of a view whose rays span several principal axes).
+struct TlmFrame {
+  Image baseplane;
+  uint64_t samples = 0;
+  long cycles_estimate = 0, register_write_cycles = 0, stream_cycles = 0, reads = 0, preamble = 0, latency = 0;
+};
+
 struct TlmResult {
+  std::vector<TlmFrame> frames;  // each frame's (one, or a view's parts in sequence)
   Image baseplane;
   uint64_t samples = 0;
   long cycles_estimate = 0;  // the frame's end / T_m: its register writes, frame_start, the stream
@@ -62,6 +70,10 @@ struct TlmResult {
 };
 
 TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt = {});
+// Frames in sequence in one elaboration (the same volume in the banks; the register writes between
+// them): the fields of TlmResult are the first frame's, but for samples and cycles_estimate, the
+// sum over the frames.
+TlmResult run_tlm_frames(const std::vector<const Prepared*>& frames, const TlmOptions& opt = {});
 
 struct RenderRun;
 // The tlm level for the front door (levels.h), cross-checked against golden-fixed.
