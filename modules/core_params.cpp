@@ -1,5 +1,7 @@
 #include "modules/core_params.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace ppconv::hw {
@@ -50,9 +52,12 @@ CoreParams derive_core_params(const CoreRequest& r) {
   check(p.dda_frac_bits <= 30, "format.dda_frac_bits",
         "F = " + std::to_string(p.dda_frac_bits) + " exceeds 30 (V or M too large)");
   // the phase multiplies a remainder (< 2^F) by sigma (< (M + 1) 2^F): 2F + log2(M + 1) bits
-  check(2 * p.dda_frac_bits + clog2(p.M + 1) <= 62, "format.dda_frac_bits",
+  // (or by a larger sigma, r.max_sigma, under a perspective eye close to a slice's plane)
+  const long sigma_top = std::max<long>(p.M + 1, long(std::ceil(std::max(1.0, r.max_sigma))) + 1);
+  check(2 * p.dda_frac_bits + clog2(sigma_top) <= 62, "format.dda_frac_bits",
         "F = " + std::to_string(p.dda_frac_bits) + " is too wide for M = " + std::to_string(p.M) + " taps");
-  p.dda_bits = p.dda_frac_bits + clog2(long(p.base_max) + p.V_max + p.M + 2) + 2;
+  // the DDA's words hold a base-plane position, a slot's step or sigma 2^F
+  p.dda_bits = p.dda_frac_bits + clog2(std::max<long>(long(p.base_max) + p.V_max + p.M + 2, sigma_top)) + 2;
   p.slot_bits = clog2(p.V_max + p.M) + 2;
   p.ray_bits = clog2(p.base_max + 1);
   p.lut_entries = 1 << g.lut_index();

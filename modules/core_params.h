@@ -23,6 +23,7 @@ struct CoreRequest {
   int max_base = 128;    // the largest base-plane side
   Formats formats;       // voxel_bits set; dda_frac_bits 0 = auto
   bool weight_table = false;  // per-slice weight tables (the aa- kernels, whose weights follow sigma(k))
+  double max_sigma = 1;  // the largest sigma(k) the DDA scales by (a perspective eye close to a slice's plane)
 };
 
 // A request the hardware cannot be built for: the scene key it comes from and why.

@@ -105,7 +105,7 @@ cat >close.toml <<'EOF'
 size = [16, 16, 16]
 [view]
 projection = "perspective"
-distance = 0.9
+distance = 0.4
 yaw = 30
 image = [32, 32]
 EOF
@@ -165,7 +165,7 @@ expect_bad "N_p does not divide V (by --set)" "$T/o-np2" base.toml hardware. -- 
   render base.toml --set hardware.pipelines=3 --set hardware.V=16 --out "$T/o-np2"
 expect_bad "V smaller than the volume" "$T/o-vsmall" vsmall.toml hardware.V -- render vsmall.toml --out "$T/o-vsmall"
 expect_bad "eye inside the volume" "$T/o-inside" inside.toml view.distance -- render inside.toml --out "$T/o-inside"
-expect_bad "eye too close to the volume" "$T/o-close" close.toml view.distance -- render close.toml --out "$T/o-close"
+expect_bad "eye inside the volume's box, off an axis" "$T/o-close" close.toml view.distance -- render close.toml --out "$T/o-close"
 expect_bad "NaN in view.yaw" "$T/o-nan" nan.toml view.yaw -- render nan.toml --out "$T/o-nan"
 expect_bad "inf in view.yaw" "$T/o-inf" inf.toml view.yaw -- render inf.toml --out "$T/o-inf"
 expect_bad "--set view.distance=inf" "$T/o-setinf" base.toml view.distance -- \

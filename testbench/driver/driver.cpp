@@ -130,7 +130,9 @@ FrameProgram program_frame(const FrameSpec& f) {
     const SliceDDA s = slice_dda(fz, f.kernel, F, k);
     for (int64_t v : {s.T0i, s.T0j, s.D, s.A})
       if (v >= lim || v < -lim)
-        throw DriverError("view.distance", "slice " + std::to_string(k) + "'s DDA constants exceed the core's " +
+        throw DriverError("view.distance", "slice " + std::to_string(k) + "'s DDA constants (sigma " +
+                                               std::to_string(fz.sigma(k)) + ", T0 " + std::to_string(std::ldexp(double(s.T0i), -F)) +
+                                               ", " + std::to_string(std::ldexp(double(s.T0j), -F)) + ") exceed the core's " +
                                                std::to_string(P.dda_bits) + "-bit DDA");
     const uint32_t a = kSliceTable + 4u * uint32_t(k);
     out.writes.emplace_back(a + SLICE_T0I, uint64_t(s.T0i));

@@ -58,7 +58,9 @@ Prepared prepare(const Scene& scene) {
   p.parts = factorize_view(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
   p.fz = p.parts.front();
   int base_side = 1;
+  double part_sigma = 1;
   for (const Factorization& f : p.parts) {
+    part_sigma = std::max(part_sigma, f.sigma_max());
     if (f.base_w < 1 || f.base_h < 1)
       throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
                        "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
@@ -71,7 +73,7 @@ Prepared prepare(const Scene& scene) {
                        "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
                            std::to_string(f.base_h) + ")");
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
-                    scene.file, scene.hardware.V, base_side, border);
+                    scene.file, scene.hardware.V, base_side, border, part_sigma);
   return p;
 }
 

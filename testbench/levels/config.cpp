@@ -8,7 +8,8 @@
 namespace ppconv {
 
 Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& kernel, const Formats& fmt,
-                 int pipelines, double memory_cycle_ns, const std::string& file, int V, int base_max, bool border) {
+                 int pipelines, double memory_cycle_ns, const std::string& file, int V, int base_max, bool border,
+                 double sigma_max) {
   Config c;
   c.dims = dims;
   if (pipelines < 1 || pipelines > 64 || (pipelines & (pipelines - 1)) != 0)
@@ -45,6 +46,7 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   req.formats.voxel_bits = voxel_bits;
   req.formats.dda_frac_bits = fmt.dda_bits(c.V, kernel.M);  // with the kernel's own M (the golden levels take M > 9)
   req.weight_table = kernel.antialiasing();
+  req.max_sigma = sigma_max;
   try {
     c.core = hw::derive_core_params(req);
   } catch (const hw::ParamError& e) {

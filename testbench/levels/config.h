@@ -41,9 +41,10 @@ struct Config {
 
 // Elaborates the configuration. V = 0: the largest stored side (each side padded up to a multiple
 // of N_p); otherwise V as given (hardware.V, at least that). base_max: the largest base-plane side
-// the core serves. Throws InputError (naming `file` and the field) for what cannot be built.
+// the core serves; sigma_max: the largest sigma(k) of the view's parts (the DDA's words hold it).
+// Throws InputError (naming `file` and the field) for what cannot be built.
 Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& kernel, const Formats& fmt,
                  int pipelines, double memory_cycle_ns, const std::string& file, int V = 0, int base_max = 0,
-                 bool border = false);
+                 bool border = false, double sigma_max = 1);
 
 }  // namespace ppconv

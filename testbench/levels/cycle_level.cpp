@@ -126,6 +126,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     req.max_base = base_max;
     req.formats = params.fmt;
     req.weight_table = params.weight_table;
+    for (const Prepared* p : frames) req.max_sigma = std::max(req.max_sigma, p->fz.sigma_max());
     params = derive_core_params(req);
   }
   std::vector<Host::Frame> progs;

@@ -15,6 +15,8 @@
 #           slurm-wlm and munge installed)
 #   extremes the numerical extremes (test_extremes.cpp): golden-fixed within the bounds of
 #           golden/fixed_error.h, and bit-exact at the tlm and cycle levels
+#   parts   perspective views whose rays span several principal axes (test_parts.cpp): against the
+#           ray caster, at the seams, bit-exact across golden-fixed, tlm and cycle
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -45,6 +47,7 @@ target_compile_definitions(ppconv_wave_tests PRIVATE
 ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
 ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
+ppconv_test(ppconv_parts_tests parts 900 test_parts.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
 ppconv_test(ppconv_extremes_tests extremes 900 test_extremes.cpp)
 ppconv_test(ppconv_extremes_slow_tests slow 1800 test_extremes_slow.cpp)

@@ -13,13 +13,21 @@ TEST(ScenePrepare, EyeInsideTheVolumeNamesViewDistance) {
   EXPECT_TRUE(throws_input_error([&] { prepare(s); }, "view.distance", "test.toml"));
 }
 
-TEST(ScenePrepare, EyeTooCloseToTheVolumeNamesViewDistance) {
+TEST(ScenePrepare, AnEyeInsideTheBoxOffAnAxisNamesViewDistanceAndItsRange) {
+  // yaw 30 at distance 0.4 puts the eye at (4.3, 7.5, 2.0) in a 16^3 volume: inside its box
   const Scene s =
-      parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\ndistance = 0.9\nyaw = 30\n");
+      parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\ndistance = 0.4\nyaw = 30\n");
   EXPECT_TRUE(throws_input_error([&] { prepare(s); }, "view.distance", "test.toml"));
-  // Far enough, the same view is fine.
-  EXPECT_NO_THROW(prepare(parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\n"
-                                "distance = 3\nyaw = 30\nimage = [16, 16]\n")));
+  try {
+    prepare(s);
+  } catch (const InputError& e) {
+    // the eye leaves the box at D = 8 / cos 30 = 9.24 voxels from the centre: distance 0.577
+    EXPECT_NE(std::string(e.what()).find("must be greater than 0.578"), std::string::npos) << e.what();
+  }
+  // Just outside it, the same view renders (in two parts: its rays span the x and z axes).
+  const Prepared p = prepare(parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\n"
+                                   "distance = 0.6\nyaw = 30\nimage = [16, 16]\n"));
+  EXPECT_GE(p.parts.size(), 2u);
 }
 
 TEST(ScenePrepare, PipelinesNotDividingVNamesHardwarePipelines) {
