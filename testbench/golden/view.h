@@ -94,7 +94,7 @@ Vec3 ray_direction(const Factorization& fz, double x, double y);
 Factorization factorize(const ViewSpec& v, std::array<int, 3> dims, double phi, const std::string& file,
                         int slots_below = 0, int slots_above = 0);
 
-// The view as one or more parts (ARCHITECTURE.md §2.3). One part, equal to factorize()'s, when
+// The view as one or more parts (ARCHITECTURE.md §1, "A view in parts"). One part, equal to factorize()'s, when
 // every ray shares one principal axis; otherwise (a perspective eye near the volume or off its
 // axes) one part per principal axis and direction that an image pixel's ray has, each with its
 // own factorisation, slice order and base plane: the rectangle of its rays on its first slice

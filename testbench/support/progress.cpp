@@ -72,6 +72,7 @@ void Progress::finish() {
 }
 
 ProgressWatch::ProgressWatch(bool enabled) {
+  seen0_ = work_meter().generation.load();
   if (enabled) thread_ = std::thread([this] { run(); });
 }
 
@@ -87,7 +88,7 @@ ProgressWatch::~ProgressWatch() {
 
 void ProgressWatch::run() {
   WorkMeter& w = work_meter();
-  uint64_t seen = w.generation.load();
+  uint64_t seen = seen0_;
   std::unique_ptr<Progress> p;
   WorkMeter::Snapshot phase;
   std::unique_lock<std::mutex> lock(m_);

@@ -47,6 +47,8 @@ class ProgressWatch {
 
  private:
   void run();
+  uint64_t seen0_ = 0;  // the work meter's generation when the watch was made (before its thread
+                        // runs: a phase that begins before the thread's first look is still its)
   std::mutex m_;
   std::condition_variable cv_;
   bool stop_ = false;

@@ -16,7 +16,7 @@ TEST(ScenePrepare, EyeInsideTheVolumeNamesViewDistance) {
 TEST(ScenePrepare, AnEyeInsideTheBoxOffAnAxisNamesViewDistanceAndItsRange) {
   // yaw 30 at distance 0.4 puts the eye at (4.3, 7.5, 2.0) in a 16^3 volume: inside its box
   const Scene s =
-      parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\ndistance = 0.4\nyaw = 30\n");
+      parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\ndistance = 0.4\nyaw = 30\npitch = 0\n");
   EXPECT_TRUE(throws_input_error([&] { prepare(s); }, "view.distance", "test.toml"));
   try {
     prepare(s);
@@ -26,7 +26,7 @@ TEST(ScenePrepare, AnEyeInsideTheBoxOffAnAxisNamesViewDistanceAndItsRange) {
   }
   // Just outside it, the same view renders (in two parts: its rays span the x and z axes).
   const Prepared p = prepare(parse("[volume]\nsize = [16, 16, 16]\n[view]\nprojection = \"perspective\"\n"
-                                   "distance = 0.6\nyaw = 30\nimage = [16, 16]\n"));
+                                   "distance = 0.6\nyaw = 30\npitch = 0\nimage = [16, 16]\n"));
   EXPECT_GE(p.parts.size(), 2u);
 }
 

@@ -70,9 +70,9 @@ TEST(ViewParts, TheDemoAtYaw30_45And60IsTwoPartsAlongXAndZ) {
     }
     EXPECT_EQ(axes, (std::set<char>{'x', 'z'})) << yaw;
   }
-  // and at the demo's own view (yaw 25, distance 2), one part, as before
-  const Prepared d = prepare(load_scene("builtin:demo", {}));
-  EXPECT_EQ(d.parts.size(), 1u);
+  // the demo's own view (yaw 35) needs two parts; at yaw 15 one serves it
+  EXPECT_EQ(prepare(load_scene("builtin:demo", {})).parts.size(), 2u);
+  EXPECT_EQ(prepare(load_scene("builtin:demo", {"view.yaw=15"})).parts.size(), 1u);
 }
 
 // Every pixel whose ray meets the volume belongs to a part whose base plane holds its whole
@@ -114,7 +114,7 @@ TEST(ViewParts, TwoAndThreeAxisViewsMeetTheSingleAxisBoundAgainstTheRayCaster) {
   EXPECT_LT(off, kSameImageDb);
 }
 
-// The demo (a hard-edged engine block, 128^3 into 256^2 at distance 2, not supersampled: 27-28 dB
+// The demo (a hard-edged engine block, 128^3 into 256^2 at distance 2.5, not supersampled: 27-28 dB
 // against the ray caster from yaw 0 and 15, where one part serves it) at yaw 30, 45 and 60, in two
 // parts, within 1.5 dB of the worst single-axis view (measured 2026-12-20: 27.6 and 28.0 dB single,
 // 27.2, 26.3 and 27.1 dB in parts; the diagonal view's rays cross the most slices obliquely).

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "frontend/render.h"
+#include "levels/levels.h"
 #include "golden/shearwarp.h"
 #include "support/atomic_file.h"
 
@@ -36,7 +37,8 @@ TEST(PinnedGolden, GoldenFixedOfEveryBuiltinSceneIsItsPinnedHash) {
   json got = json::object();
   for (const auto& b : builtin_scenes()) {
     const Prepared p = prepare(load_scene(std::string("builtin:") + b.name));
-    const auto r = shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, p.cfg.fmt, p.transfer, nullptr, p.cfg.border);
+    // (a view in parts: their base planes side by side, the samples of all)
+    const RenderRun r = render_level(p, "golden-fixed");
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)image_hash(r.baseplane));
     got[b.name] = {{"hash", hex}, {"samples", r.samples}, {"baseplane", {r.baseplane.width, r.baseplane.height}}};

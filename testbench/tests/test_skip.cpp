@@ -43,8 +43,8 @@ std::vector<Case> cases() {
   std::vector<Case> c;
   const std::string blobs_tf = "transfer.opacity=[[0,0.0],[90,0.0],[140,0.3],[255,0.9]]";
   for (const char* k : {"nearest", "lagrange2", "lagrange3", "box", "aa-box", "aa-tent"}) {
-    // perspective (the demo's view) and parallel, the engine and the blobs
-    c.push_back({"builtin:demo", {"volume.size=96", std::string("kernel.name=") + k}});
+    // perspective (the demo's view of before, one part) and parallel, the engine and the blobs
+    c.push_back({"builtin:demo", {"volume.size=96", "view.yaw=25", std::string("kernel.name=") + k}});
     c.push_back({"builtin:demo", {"volume.size=96", std::string("kernel.name=") + k, "view.projection=parallel",
                                   "view.yaw=-130", "view.pitch=35"}});
     c.push_back({"builtin:sphere256", {"volume.name=blobs", "volume.size=[80,72,88]", blobs_tf,
