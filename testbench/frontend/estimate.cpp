@@ -60,10 +60,21 @@ Estimate estimate_run(const Prepared& p, const std::string& level) {
   if (!known) throw InputError("--level", "level", "unknown or unavailable level '" + level + "'");
   Estimate e;
   e.level = level;
-  e.voxels = p.cfg.frame_voxels(p.fz);
+  // a view in parts: each part a frame (its voxels and cycles), the largest base plane
+  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
+  std::vector<const Prepared*> frames;
+  for (const Prepared& f : parts) frames.push_back(&f);
+  if (frames.empty()) frames.push_back(&p);
+  e.voxels = 0;
+  double base_px = 0;
+  int base_side = 1;
+  for (const Prepared* f : frames) {
+    e.voxels += p.cfg.frame_voxels(f->fz);
+    base_px = std::max(base_px, double(f->fz.base_w) * double(f->fz.base_h));
+    base_side = std::max({base_side, f->fz.base_w, f->fz.base_h});
+  }
   const double vox = double(e.voxels);
   const double Np = p.cfg.Np;
-  const double base_px = double(p.fz.base_w) * double(p.fz.base_h);
   const double image_px = double(p.view.image_w) * double(p.view.image_h);
   const double vol_bytes = double(p.volume.data.size()) * sizeof(uint16_t);
   double t = kStartS + kFloatPerVoxelS * vox;  // every render compares with golden-float
@@ -71,7 +82,7 @@ Estimate estimate_run(const Prepared& p, const std::string& level) {
   double mem = kBaseRss + kVolumeCopies * vol_bytes + 2 * base_px * 16 + 3 * image_px * 16;
   hw::CoreParams params = p.cfg.core;
   if (level == "rtl") {
-    const RtlChoice ch = select_rtl_config({&p}, std::max(p.fz.base_w, p.fz.base_h), false);
+    const RtlChoice ch = select_rtl_config(frames, base_side, false);
     params = ch.params;
     e.rtl_configuration = ch.config->name;
   }
@@ -82,7 +93,8 @@ Estimate estimate_run(const Prepared& p, const std::string& level) {
     mem += vol_bytes * (p.render.raycast_mipmap ? 0.15 : 0);
   }
   if (level == "tlm" || level == "cycle" || level == "rtl") {
-    e.cycles = frame_cycles(p, params);
+    e.cycles = 0;
+    for (const Prepared* f : frames) *e.cycles += frame_cycles(*f, params);
     const double cyc = double(*e.cycles);
     t += kFixedPerVoxelS * vox + kElaborateS;  // the cross-check's golden-fixed
     const double bank_bytes = double(p.cfg.layout.bank_words()) * Np * sizeof(uint16_t);

@@ -96,9 +96,17 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
                    e.time_s);
   }
   const auto announce = [&p, level, quiet] {
-    if (!quiet)
-      std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), base plane %dx%d, rendering...\n", level.c_str(),
-                   p.cfg.V, p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), p.fz.base_w, p.fz.base_h);
+    if (quiet) return;
+    std::string base = "base plane " + std::to_string(p.fz.base_w) + "x" + std::to_string(p.fz.base_h);
+    if (p.multi_part()) {
+      // a view in parts: each part's principal axis and base plane
+      base = std::to_string(p.parts.size()) + " parts (its rays span several principal axes), base planes";
+      for (const Factorization& f : p.parts)
+        base += std::string(" ") + (f.mirror_k ? "-" : "+") + "xyz"[f.axis_k] + " " + std::to_string(f.base_w) + "x" +
+                std::to_string(f.base_h);
+    }
+    std::fprintf(stderr, "ppconv: %s: V = %d, N_p = %d, M = %d (%s), %s, rendering...\n", level.c_str(), p.cfg.V,
+                 p.cfg.Np, p.cfg.M, to_string(p.cfg.kernel.kind), base.c_str());
   };
   LevelOptions lo;
   lo.compare = true;
@@ -135,6 +143,11 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
       // (elaboration, loading the banks, the checker's golden-fixed frame included)
       const bool sim = r.extra.contains("simulation_s") && r.extra.contains("sim_cycles_per_s");
       std::printf("cycles        %ld%s\n", *r.cycles, level == "tlm" ? " (estimated: the sum of the annotated delays)" : "");
+      if (r.extra.contains("passes")) {  // a view in parts: one pass per part
+        std::string line;
+        for (const auto& ps : r.extra["passes"]) line += (line.empty() ? "" : " + ") + std::to_string(ps["cycles"].get<long>());
+        std::printf("  passes      %zu (one per part): %s cycles\n", r.extra["passes"].size(), line.c_str());
+      }
       if (sim)
         std::printf("  rate        %.3f M cycles/s simulated (cycles / sc_start time, %.3f s)\n",
                     r.extra["sim_cycles_per_s"].get<double>() / 1e6, r.extra["simulation_s"].get<double>());
