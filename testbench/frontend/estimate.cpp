@@ -61,10 +61,8 @@ Estimate estimate_run(const Prepared& p, const std::string& level) {
   Estimate e;
   e.level = level;
   // a view in parts: each part a frame (its voxels and cycles), the largest base plane
-  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
-  std::vector<const Prepared*> frames;
-  for (const Prepared& f : parts) frames.push_back(&f);
-  if (frames.empty()) frames.push_back(&p);
+  const PartFrames parts = part_frames(p);
+  const std::vector<const Prepared*>& frames = parts.frames;
   e.voxels = 0;
   double base_px = 0;
   int base_side = 1;

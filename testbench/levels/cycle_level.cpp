@@ -173,7 +173,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     for (size_t f = 0; f < frames.size(); ++f) {
       const Prepared& p = *frames[f];
       CosimFrame cf;
-      cf.volume = &p.volume;
+      cf.volume = &p0.volume;  // (the banks hold the first frame's volume)
       cf.fz = &p.fz;
       cf.kernel = p.cfg.kernel;
       cf.fmt = params.fmt;  // the elaborated formats (at the rtl level, the configuration's F)
@@ -372,11 +372,8 @@ CycleResult run_cycle_level(const Prepared& p, const CycleOptions& opt) { return
 
 RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
   // a view of several parts: one frame per part, in sequence, in one elaboration
-  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
-  std::vector<const Prepared*> frames;
-  for (const Prepared& f : parts) frames.push_back(&f);
-  if (frames.empty()) frames.push_back(&p);
-  const CycleResult c = run_cycle_frames(frames, opt);
+  const PartFrames parts = part_frames(p);
+  const CycleResult c = run_cycle_frames(parts.frames, opt);
   const CycleFrame& f = c.frame();
   RenderRun r;
   r.baseplane = f.baseplane;

@@ -29,8 +29,14 @@ struct Prepared {
   bool multi_part() const { return parts.size() > 1; }
 };
 
-// One frame per part of the view: copies of `p` whose fz is the part (the same volume).
-std::vector<Prepared> part_frames(const Prepared& p);
+// One frame per part of the view: `p` itself (its fz is the first part) and, for each other part,
+// a copy of `p` with that part as its fz and without the voxels (volume.dims and bits only): the
+// frames share p's volume, which the banks hold once.
+struct PartFrames {
+  std::vector<Prepared> rest;
+  std::vector<const Prepared*> frames;
+};
+PartFrames part_frames(const Prepared& p);
 
 // The frame's register writes for a core built with `params` (the host's driver), with a fault of
 // the catalogue; a driver refusal is an InputError naming the scene and its field.

@@ -17,16 +17,23 @@ const std::vector<std::string>& available_levels() {
   return levels;
 }
 
-std::vector<Prepared> part_frames(const Prepared& p) {
-  std::vector<Prepared> out;
-  if (!p.multi_part()) {
-    out.push_back(p);
-    return out;
+PartFrames part_frames(const Prepared& p) {
+  PartFrames out;
+  for (size_t n = 1; n < p.parts.size(); ++n) {
+    Prepared q;
+    q.source = p.source;
+    q.description = p.description;
+    q.volume.dims = p.volume.dims;
+    q.volume.bits = p.volume.bits;
+    q.transfer = p.transfer;
+    q.view = p.view;
+    q.render = p.render;
+    q.fz = p.parts[n];
+    q.cfg = p.cfg;
+    out.rest.push_back(std::move(q));
   }
-  for (const Factorization& f : p.parts) {
-    out.push_back(p);
-    out.back().fz = f;
-  }
+  out.frames.push_back(&p);
+  for (const Prepared& q : out.rest) out.frames.push_back(&q);
   return out;
 }
 

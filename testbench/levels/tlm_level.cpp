@@ -208,10 +208,8 @@ TlmResult run_tlm_frames(const std::vector<const Prepared*>& frames, const TlmOp
 TlmResult run_tlm_level(const Prepared& p, const TlmOptions& opt) { return run_tlm_frames({&p}, opt); }
 
 RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
-  const std::vector<Prepared> parts = p.multi_part() ? part_frames(p) : std::vector<Prepared>{};
-  std::vector<const Prepared*> frames;
-  for (const Prepared& f : parts) frames.push_back(&f);
-  if (frames.empty()) frames.push_back(&p);
+  const PartFrames parts = part_frames(p);
+  const std::vector<const Prepared*>& frames = parts.frames;
   const TlmResult t = run_tlm_frames(frames, opt);
   RenderRun r;
   r.baseplane = t.baseplane;
