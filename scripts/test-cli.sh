@@ -166,6 +166,9 @@ expect_bad "N_p does not divide V (by --set)" "$T/o-np2" base.toml hardware. -- 
 expect_bad "V smaller than the volume" "$T/o-vsmall" vsmall.toml hardware.V -- render vsmall.toml --out "$T/o-vsmall"
 expect_bad "eye inside the volume" "$T/o-inside" inside.toml view.distance -- render inside.toml --out "$T/o-inside"
 expect_bad "eye inside the volume's box, off an axis" "$T/o-close" close.toml view.distance -- render close.toml --out "$T/o-close"
+# an aa- kernel whose M (12 here) exceeds the hardware levels' 9 taps: refused before any work (the
+# estimate programs the frame first; the weight table has room for the core's taps only)
+expect_bad "M past the hardware's taps at tlm" "$T/o-taps" builtin:sphere256 kernel.name "exceed" -- render builtin:sphere256 --set volume.name=blobs --set "volume.size=[8,8,64]" --set "view.image=[48,40]" --set view.projection=perspective --set view.yaw=0 --set view.pitch=0 --set kernel.name=aa-box --set view.distance=0.6 --level tlm --out "$T/o-taps"
 expect_bad "NaN in view.yaw" "$T/o-nan" nan.toml view.yaw -- render nan.toml --out "$T/o-nan"
 expect_bad "inf in view.yaw" "$T/o-inf" inf.toml view.yaw -- render inf.toml --out "$T/o-inf"
 expect_bad "--set view.distance=inf" "$T/o-setinf" base.toml view.distance -- \

@@ -58,6 +58,11 @@ FrameProgram program_frame(const FrameSpec& f) {
   const int Np = P.Np, M = P.M, below = P.below, above = P.above;
   const int axis[3] = {fz.axis_i, fz.axis_j, fz.axis_k};
   const int d = fz.mirror_k ? -1 : 1;
+  // (the weight tables hold the core's M weights a phase: a kernel with more taps has no room)
+  if (f.kernel.M > M)
+    throw DriverError(f.kernel.kind == KernelKind::box ? "kernel.width" : "kernel.name",
+                      "M = " + std::to_string(f.kernel.M) + " taps exceed the core's " + std::to_string(M) +
+                          " (at most " + std::to_string(kMaxTaps) + " at the hardware levels)");
   const long ext_i = L.ext[size_t(axis[0])], ext_j = L.ext[size_t(axis[1])];
   const long Nk = fz.Nk;
   if (std::max(ext_i, ext_j) > P.V_max || Nk > P.V_max)
