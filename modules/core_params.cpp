@@ -53,9 +53,13 @@ CoreParams derive_core_params(const CoreRequest& r) {
         "F = " + std::to_string(p.dda_frac_bits) + " exceeds 30 (V or M too large)");
   // the phase multiplies a remainder (< 2^F) by sigma (< (M + 1) 2^F): 2F + log2(M + 1) bits
   // (or by a larger sigma, r.max_sigma, under a perspective eye close to a slice's plane)
-  const long sigma_top = std::max<long>(p.M + 1, long(std::ceil(std::max(1.0, r.max_sigma))) + 1);
-  check(2 * p.dda_frac_bits + clog2(sigma_top) <= 62, "format.dda_frac_bits",
+  const double sig = std::min(std::max(1.0, r.max_sigma), 1e12);  // (clamped: the check below refuses it)
+  const long sigma_top = std::max<long>(p.M + 1, long(std::ceil(sig)) + 1);
+  check(2 * p.dda_frac_bits + clog2(p.M + 1) <= 62, "format.dda_frac_bits",
         "F = " + std::to_string(p.dda_frac_bits) + " is too wide for M = " + std::to_string(p.M) + " taps");
+  check(2 * p.dda_frac_bits + clog2(sigma_top) <= 62, "view.distance",
+        "the eye is so close to a slice's plane that sigma reaches " + std::to_string(r.max_sigma) +
+            ", past the DDA's range at F = " + std::to_string(p.dda_frac_bits) + ": move the eye");
   // the DDA's words hold a base-plane position, a slot's step or sigma 2^F
   p.dda_bits = p.dda_frac_bits + clog2(std::max<long>(long(p.base_max) + p.V_max + p.M + 2, sigma_top)) + 2;
   p.slot_bits = clog2(p.V_max + p.M) + 2;

@@ -337,13 +337,18 @@ int cmd_bench(const BenchArgs& a, const std::string& cmdline) {
     const Prepared p = prepare(load_scene(sc->base, sc->sets));
     json sj = {{"name", sc->name}, {"base", sc->base}, {"sets", sc->sets}};
     char summary[256];
-    std::snprintf(summary, sizeof summary, "%dx%dx%d, %s, %s, M = %d, N_p = %d, base plane %dx%d", p.volume.dims[0],
+    std::snprintf(summary, sizeof summary, "%dx%dx%d, %s, %s, M = %d, N_p = %d, base plane %dx%d%s", p.volume.dims[0],
                   p.volume.dims[1], p.volume.dims[2], p.fz.perspective ? "perspective" : "parallel",
-                  to_string(p.cfg.kernel.kind), p.cfg.M, p.cfg.Np, p.fz.base_w, p.fz.base_h);
+                  to_string(p.cfg.kernel.kind), p.cfg.M, p.cfg.Np, p.fz.base_w, p.fz.base_h,
+                  p.multi_part() ? (" (first of " + std::to_string(p.parts.size()) + " parts)").c_str() : "");
     sj["summary"] = summary;
     bool rtl_ok = false;
     try {
-      const RtlChoice ch = select_rtl_config({&p}, std::max(p.fz.base_w, p.fz.base_h), false);
+      // (a view in parts: the configuration serves the largest part's base plane)
+      int base_side = 1;
+      for (const Factorization& f : p.parts) base_side = std::max({base_side, f.base_w, f.base_h});
+      if (p.parts.empty()) base_side = std::max(p.fz.base_w, p.fz.base_h);
+      const RtlChoice ch = select_rtl_config({&p}, base_side, false);
       sj["rtl"] = {{"configuration", ch.config->name}};
       rtl_ok = true;
     } catch (const InputError& e) {

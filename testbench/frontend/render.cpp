@@ -37,25 +37,38 @@ Prepared prepare(const Scene& scene) {
   if (k.M > 32)
     throw InputError(scene.file, "kernel.name",
                      "the view needs M = " + std::to_string(k.M) + " taps (equation 2), more than 32");
-  // the border slots (ARCHITECTURE.md §6): every slot whose taps touch the volume, slots
-  // -above .. N - 1 + below; the base plane covers their cells
   bool border = scene.hardware.border_slots;
-  const int above = k.M - 1 + k.first_tap_offset(), below = -k.first_tap_offset();
-  if (border) {
-    // they stream M - 1 more voxels per side: past the core's largest side (1024) a scene that
-    // does not ask for them gets the paper's slots (the report's config.border_slots says so)
-    const int longest = std::max({d[0], d[1], d[2]});
-    const auto ext = Layout::for_volume(d, std::max(1, scene.hardware.pipelines), k.M, true).ext;
-    const int streamed = *std::max_element(ext.begin(), ext.end());
-    if (streamed > 1024 && longest <= 1024) {
-      if (scene.hardware.border_slots_given)
-        throw InputError(scene.file, "hardware.border_slots",
-                         "a side of " + std::to_string(longest) + " streams " + std::to_string(streamed) +
-                             " voxels with the border slots, more than the core's largest side, 1024: set it to false");
-      border = false;
+  for (int round = 0;; ++round) {
+    // the border slots (ARCHITECTURE.md §6): every slot whose taps touch the volume, slots
+    // -above .. N - 1 + below; the base plane covers their cells
+    border = scene.hardware.border_slots;
+    const int above = k.M - 1 + k.first_tap_offset(), below = -k.first_tap_offset();
+    if (border) {
+      // they stream M - 1 more voxels per side: past the core's largest side (1024) a scene that
+      // does not ask for them gets the paper's slots (the report's config.border_slots says so)
+      const int longest = std::max({d[0], d[1], d[2]});
+      const auto ext = Layout::for_volume(d, std::max(1, scene.hardware.pipelines), k.M, true).ext;
+      const int streamed = *std::max_element(ext.begin(), ext.end());
+      if (streamed > 1024 && longest <= 1024) {
+        if (scene.hardware.border_slots_given)
+          throw InputError(scene.file, "hardware.border_slots",
+                           "a side of " + std::to_string(longest) + " streams " + std::to_string(streamed) +
+                               " voxels with the border slots, more than the core's largest side, 1024: set it to false");
+        border = false;
+      }
     }
+    p.parts = factorize_view(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
+    // a view in parts: M for the parts it has with the border slots (their first slices, so their
+    // sigma, follow the served cells), if more than the first estimate
+    double need = 1;
+    for (const Factorization& f : p.parts) need = std::max(need, f.sigma_max());
+    const int m = kernel_taps(k.kind, k.width, need);
+    if (m <= k.M || round == 3) break;
+    if (m > 32)
+      throw InputError(scene.file, "kernel.name",
+                       "the view needs M = " + std::to_string(m) + " taps (equation 2), more than 32");
+    k.M = m;
   }
-  p.parts = factorize_view(scene.view, d, k.phi(), scene.file, border ? above : 0, border ? below : 0);
   p.fz = p.parts.front();
   int base_side = 1;
   double part_sigma = 1;

@@ -62,7 +62,7 @@ SampleBound sample_bound(const Factorization& fz, const Kernel& kr, const Format
   {
     const double one = std::ldexp(1.0, F);
     double worst = 0;
-    for (int k = 0; k < fz.Nk; ++k) {
+    for (int k = fz.k_first; k < fz.Nk; ++k) {  // (a part's slices before k_first have no rays)
       const SliceDDA s = slice_dda(fz, kr, F, k);
       const double A = fz.A(k);
       const double eD = std::fabs(double(s.D) - one / A), eA = std::fabs(double(s.A) - one * A);
@@ -77,7 +77,7 @@ SampleBound sample_bound(const Factorization& fz, const Kernel& kr, const Format
   // The slices whose sigma matters: every slice for the aa- kernels, one otherwise.
   std::vector<int> ks;
   if (kr.antialiasing())
-    for (int k = 0; k < fz.Nk; ++k) ks.push_back(k);
+    for (int k = fz.k_first; k < fz.Nk; ++k) ks.push_back(k);  // (a part's slices before k_first have no rays)
   else
     ks.push_back(0);
   constexpr int kPoints = 33;  // exact offsets per phase cell (both ends included)
@@ -165,7 +165,7 @@ const ExactModel::Slice& ExactModel::slice(int k) {
   Slice& sl = slices_[size_t(k)];
   if (sl.ready) return sl;
   const SliceDDA s = slice_dda(fz_, kr_, fm_.dda_frac_bits, k);
-  const double inv = 1.0 / fz_.A(k);
+  const double inv = k < fz_.k_first ? 0.0 : 1.0 / fz_.A(k);  // (as the DDA's D = 0 there)
   auto fill = [&](int n_slots, int64_t T0, double B, std::vector<double>& out) {
     out.resize(size_t(n_slots) * size_t(M_));
     for (int x = 0; x < n_slots; ++x) {

@@ -38,7 +38,7 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
   const int ss = std::max(1, opts.raycast_supersample);
   // the planes of the principal axis; of each ray's own when the view's rays span several
   // (factorize_view's parts)
-  const bool per_ray_axis = fz.perspective && fz.parts > 1;
+  const bool per_ray_axis = fz.perspective && fz.split;
   const Mat3& R = fz.R;
   auto to_obj = [&](const Vec3& q) {  // R^T q
     return Vec3{R[0][0] * q[0] + R[1][0] * q[1] + R[2][0] * q[2], R[0][1] * q[0] + R[1][1] * q[1] + R[2][1] * q[2],

@@ -414,7 +414,7 @@ float correction_exponent(const Factorization& fz, const RenderOptions& opts) {
   // Path length of a ray through one slice (slice spacing 1), from the shear at the volume
   // centre: sqrt(1 + s_i^2 + s_j^2).
   double si = fz.si, sj = fz.sj;
-  if (fz.perspective && fz.parts > 1) {
+  if (fz.perspective && fz.split) {
     // a part: the ray through the centre of its base plane
     const double h = fz.k_first - fz.k0;
     si = ((fz.base_w - 1) / 2.0 - fz.Ti - fz.ei) / h;

@@ -287,7 +287,7 @@ Vec3 ray_direction(const Factorization& fz, double x, double y) {
 }
 
 bool owns_ray(const Factorization& fz, double x, double y) {
-  if (fz.parts <= 1) return true;
+  if (!fz.split) return true;
   const Vec3 d = ray_direction(fz, x, y);
   int k = 0;
   for (int a = 1; a < 3; ++a)
@@ -410,8 +410,15 @@ std::vector<Factorization> factorize_view(const ViewSpec& v, std::array<int, 3> 
       fz.slots_below = slots_below;
       fz.slots_above = slots_above;
       set_axis(fz, k, m == 1);
-      // the first slice past the eye's plane; none: the part's rays leave the volume behind
-      fz.k_first = std::max(0, int(std::floor(fz.k0)) + 1);
+      // The first slice past the eye's plane; none: the part's rays leave the volume behind. Its
+      // rays (|i - ei|, |j - ej| <= k - k0) cannot meet the served cells before k - k0 reaches
+      // the eye's distance g from them along i or j, so the part starts there, one voxel short
+      // (the apron's rays, |i - ei| <= (h + 1)/h (k - k0), meet them no earlier when h <= g - 1):
+      // its base plane then lies where its rays first meet the volume, not on a slice by the eye
+      // with a handful of rays. Nothing is lost: no ray of the part has a sample before it.
+      auto gap = [](double x, double lo, double hi) { return x < lo ? lo - x : x > hi ? x - hi : 0.0; };
+      const double g = std::max(gap(fz.ei, c_lo, fz.Ni + c_add), gap(fz.ej, c_lo, fz.Nj + c_add));
+      fz.k_first = std::max({0, int(std::floor(fz.k0)) + 1, int(std::floor(fz.k0 + g - 1))});
       if (fz.k_first > fz.Nk - 1) continue;
       const double h = fz.k_first - fz.k0;  // > 0
       // its rays on slice k_first: |i - ei| <= h, |j - ej| <= h, and one pixel more (the apron)
@@ -443,6 +450,7 @@ std::vector<Factorization> factorize_view(const ViewSpec& v, std::array<int, 3> 
   for (size_t n = 0; n < parts.size(); ++n) {
     parts[n].part = int(n);
     parts[n].parts = int(parts.size());
+    parts[n].split = true;
   }
   if (parts.empty()) throw InputError(file, "view.distance", "no ray of the image meets the volume");
   return parts;

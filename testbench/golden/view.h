@@ -12,7 +12,8 @@
 //    order (k = z: i = x, j = y; k = x: i = y, j = z; k = y: i = z, j = x); k is mirrored when
 //    the eye is on its high side, so that slice 0 is the front slice, the base plane.
 //  - each slice k maps base-plane pixel u to slice coordinate i = A(k) u + B_i(k) (and w to j
-//    with the same A); A = sigma(k) = 1 - k/k_0 for perspective, 1 for parallel.
+//    with the same A); A = sigma(k) = 1 - k/k_0 for perspective (k_0 < 0), 1 for parallel; a part
+//    of a view (factorize_view) starts at slice k_first, sigma(k) = (k - k_0)/(k_first - k_0).
 #pragma once
 #include <array>
 #include <string>
@@ -50,9 +51,10 @@ struct Factorization {
 
   // A part of a view whose rays span several principal axes (factorize_view): part `part` of
   // `parts`, the rays whose principal axis is axis_k, in the direction mirror_k gives. Its first
-  // slice k_first is the first one past the eye's plane (0 unless the eye lies between the
-  // volume's faces along k); the base plane lies on it, and the slices before it carry no samples.
+  // slice k_first is past the eye's plane and where its rays can first meet the served cells;
+  // the base plane lies on it, and the slices before it carry no samples.
   int part = 0, parts = 1;
+  bool split = false;  // from factorize_view's parts (even when one part remains): owns_ray tests the ray
   int k_first = 0;
 
   double sigma(int k) const {

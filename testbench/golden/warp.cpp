@@ -21,6 +21,7 @@ Image warp_to_final(const Image& base, const Factorization& fz, int width, int h
       const double hu = inv[0][0] * x + inv[0][1] * y + inv[0][2];
       const double hw = inv[1][0] * x + inv[1][1] * y + inv[1][2];
       const double hh = inv[2][0] * x + inv[2][1] * y + inv[2][2];
+      if (!(hh > 0)) continue;  // (a ray that never meets the base plane's plane in front of the eye)
       const double u = hu / hh, w = hw / hh;
       if (!(u > -1 && w > -1 && u < base.width && w < base.height)) continue;
       const int u0 = static_cast<int>(std::floor(u)), w0 = static_cast<int>(std::floor(w));

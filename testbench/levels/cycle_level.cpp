@@ -405,6 +405,18 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
                       {"row_cycles", f.row_cycles},
                       {"slice_cycles", f.slice_cycles},
                       {"formula", "cycles = register writes + voxels/N_p + L"}};
+  if (p.multi_part()) {
+    // a view in parts: the frame is its passes, each term their sum (the formula holds for each
+    // pass, so for the sum)
+    long w = 0, st = 0, rd = 0, pre = 0, lat = 0;
+    uint64_t vox = 0;
+    for (const CycleFrame& o : c.frames)
+      w += o.register_write_cycles, st += o.stream_cycles, rd += o.read_cycles, pre += o.preamble, lat += o.latency,
+          vox += o.voxels;
+    r.extra["frame"] = {{"register_write_cycles", w}, {"stream_cycles", st}, {"read_cycles", rd}, {"voxels", vox},
+                        {"voxels_per_pipeline", vox / uint64_t(p.cfg.Np)}, {"preamble_cycles", pre}, {"latency_L", lat},
+                        {"formula", "cycles = register writes + voxels/N_p + L, summed over the passes"}};
+  }
   r.extra["cross_check"] = {{"against", "golden-fixed"},
                             {"observation", "every sample on the core's trace port, every base-plane write, the base plane"},
                             {"result", c.mismatch ? "mismatch" : "bit-exact"},

@@ -216,7 +216,8 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
   if (p.multi_part()) {
     nlohmann::json passes = nlohmann::json::array();
     for (const TlmFrame& f : t.frames) {
-      r.part_baseplanes.push_back(f.baseplane);
+      // (every part's base plane, or none when a frame did not finish: the failure says so)
+      if (t.frames.size() == frames.size()) r.part_baseplanes.push_back(f.baseplane);
       passes.push_back({{"cycles", f.cycles_estimate}, {"register_write_cycles", f.register_write_cycles},
                         {"read_cycles", f.reads}, {"samples", f.samples}});
     }
@@ -233,6 +234,16 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
                       {"preamble_cycles", t.preamble},
                       {"latency_L", t.latency},
                       {"formula", "cycles = register writes + voxels/N_p + L (estimated: the sum of the annotated delays)"}};
+  if (p.multi_part()) {
+    // a view in parts: each term summed over its passes
+    long w = 0, st = 0, rd = 0, pre = 0, lat = 0;
+    for (const TlmFrame& f : t.frames) w += f.register_write_cycles, st += f.stream_cycles, rd += f.reads, pre += f.preamble, lat += f.latency;
+    uint64_t vox = 0;
+    for (const Factorization& f : p.parts) vox += p.cfg.frame_voxels(f);
+    r.extra["frame"] = {{"register_write_cycles", w}, {"stream_cycles", st}, {"read_cycles", rd}, {"voxels", vox},
+                        {"voxels_per_pipeline", vox / uint64_t(p.cfg.Np)}, {"preamble_cycles", pre}, {"latency_L", lat},
+                        {"formula", "cycles = register writes + voxels/N_p + L, summed over the passes (estimated)"}};
+  }
   r.extra["tlm"] = {{"transactions", t.transactions},
                     {"register_writes", t.register_transactions},
                     {"bank_reads", t.bank_transactions},

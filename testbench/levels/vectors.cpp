@@ -135,6 +135,10 @@ answers each lane's read request (`{valid, address}`) at the same edge with the 
 }  // namespace
 
 nlohmann::json write_vectors(const Prepared& p, const std::string& dir) {
+  if (p.multi_part())
+    throw InputError(p.source, "view", "a vector folder holds one frame, and this view is rendered in " +
+                                           std::to_string(p.parts.size()) +
+                                           " parts (its rays span several principal axes): choose a view whose rays share one");
   std::unique_ptr<Recorder> rec;
   std::vector<std::vector<uint16_t>> banks;
   CoreParams params;

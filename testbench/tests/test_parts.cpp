@@ -66,7 +66,15 @@ TEST(ViewParts, TheDemoAtYaw30_45And60IsTwoPartsAlongXAndZ) {
     std::set<char> axes;
     for (const Factorization& f : p.parts) {
       axes.insert("xyz"[f.axis_k]);
-      EXPECT_EQ(f.k_first, 0) << "the eye is outside both slabs";
+      // the part of the view's own principal axis (z below 45 degrees, x above) starts at slice
+      // 0; at yaw 30 the x part starts where its rays first meet the volume, past the gap between
+      // the eye and the volume along z
+      if (f.axis_k == (yaw < 45 ? 2 : 0)) {
+        EXPECT_EQ(f.k_first, 0);
+      }
+      if (yaw == 30.0 && f.axis_k == 0) {
+        EXPECT_GT(f.k_first, 0);
+      }
     }
     EXPECT_EQ(axes, (std::set<char>{'x', 'z'})) << yaw;
   }
@@ -117,10 +125,11 @@ TEST(ViewParts, TwoAndThreeAxisViewsMeetTheSingleAxisBoundAgainstTheRayCaster) {
 // The demo (a hard-edged engine block, 128^3 into 256^2 at distance 2.5, not supersampled: 27-28 dB
 // against the ray caster from yaw 0 and 15, where one part serves it) at yaw 30, 45 and 60, in two
 // parts, within 1.5 dB of the worst single-axis view (measured 2026-12-20: 27.6 and 28.0 dB single,
-// 27.2, 26.3 and 27.1 dB in parts; the diagonal view's rays cross the most slices obliquely).
+// 27.2, 26.3 and 27.1 dB in parts; the diagonal view's rays cross the most slices obliquely), and
+// from close, in five.
 TEST(ViewParts, TheDemoAtYaw30_45And60MeetsItsSingleAxisPsnr) {
-  auto db_at = [](double yaw) {
-    const Prepared p = prepare(load_scene("builtin:demo", {"view.yaw=" + std::to_string(yaw)}));
+  auto db_at = [](double yaw, double distance = 2.5) {
+    const Prepared p = prepare(load_scene("builtin:demo", {"view.yaw=" + std::to_string(yaw), "view.distance=" + std::to_string(distance)}));
     return std::pair{compare_images(shear_warp(p), ray_cast(p)).psnr_db, p.parts.size()};
   };
   double single = 1e9;
@@ -136,6 +145,12 @@ TEST(ViewParts, TheDemoAtYaw30_45And60MeetsItsSingleAxisPsnr) {
     EXPECT_EQ(n, 2u);
     EXPECT_GT(db, single - 1.5) << yaw;
   }
+  // and from close (distance 0.8, yaw 10): five parts, the four side ones starting where their
+  // rays first meet the volume (k_first > 0), 27.6 dB measured
+  const auto [db, n] = db_at(10, 0.8);
+  std::cout << "demo yaw 10 at distance 0.8: " << n << " parts, " << db << " dB\n";
+  EXPECT_EQ(n, 5u);
+  EXPECT_GT(db, single - 1.5);
 }
 
 // The seams show no line: the error against the ray caster in a band of two pixels along each
