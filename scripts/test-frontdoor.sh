@@ -223,7 +223,9 @@ mkdir -p "$W"
 printf 'earlier\n' >"$W/final.exr"
 printf 'earlier\n' >"$W/report.json"
 printf 'mine\n' >"$W/notes.txt"
-run_bg 'rendering\.\.\.' INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
+# (the signal once the simulation runs: its progress line shown from the start, so that a loaded
+# machine still rendering golden-fixed's reference is not interrupted before the waves open)
+PPCONV_PROGRESS_AFTER_S=0 run_bg 'of at most [0-9]+ cycles' INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
 check "SIGINT at the cycle level: exit 130" test "$rc" -eq 130
 check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
 check "... says where it stopped" grep -qE 'interrupted by SIGINT at cycle [0-9]+ of at most [0-9]+, slice [0-9]+ of 256' "$T/err.txt"

@@ -64,7 +64,12 @@ FrameProgram program_frame(const FrameSpec& f) {
                       "M = " + std::to_string(f.kernel.M) + " taps exceed the core's " + std::to_string(M) +
                           " (at most " + std::to_string(kMaxTaps) + " at the hardware levels)");
   const long ext_i = L.ext[size_t(axis[0])], ext_j = L.ext[size_t(axis[1])];
-  const long Nk = fz.Nk;
+  // A part that starts past the eye streams only the slices from the first its k-taps read
+  // (s0): the sub-volume of sheared slices s0 .. N_k - 1, N_k - s0 slices. Mirrored, those are
+  // the real slices 0 .. N_k - 1 - s0 (the volume cut short); otherwise real s0 .. N_k - 1.
+  const long s0 = std::max(0, fz.k_first + f.kernel.first_tap_offset());
+  out.first_slice = int(s0);
+  const long Nk = fz.Nk - s0;
   if (std::max(ext_i, ext_j) > P.V_max || Nk > P.V_max)
     throw DriverError("hardware.V", "the volume's extents exceed the core's largest side " + std::to_string(P.V_max));
   if (fz.base_w > P.base_max || fz.base_h > P.base_max)
@@ -81,14 +86,15 @@ FrameProgram program_frame(const FrameSpec& f) {
   R[EXT_K] = Nk;
   R[N_I] = fz.Ni;
   R[N_J] = fz.Nj;
-  R[N_K] = fz.Nk;
+  R[N_K] = Nk;
   R[SLOT_LO] = -blo;
   R[SLOT_HI_I] = fz.Ni - 1 + bhi;
   R[SLOT_HI_J] = fz.Nj - 1 + bhi;
   R[ROW_CYCLES] = ext_i / Np;
   R[SLICE_CYCLES] = ext_i * ext_j / Np;
   // The rotation: bank (x + y + z) mod N_p of virtual pipeline p must be p (d = +1) or N_p - 1 - p.
-  const long c0 = d > 0 ? 0 : mod(2 - Nk, Np);
+  // (bank (i + j + z) mod N_p with z = s0 + the stream's slice: the rotation starts at s0)
+  const long c0 = d > 0 ? mod(s0, Np) : mod(2 - Nk, Np);
   // The preamble: the chains of slice 0's first slots start before it (k-chains of slot 0 on
   // slice -below; j-chains of its lowest or highest slot in the rows before, ARCHITECTURE.md).
   long start = -long(below) * ext_j;
@@ -114,7 +120,7 @@ FrameProgram program_frame(const FrameSpec& f) {
   R[ADDR_SLICE_MS] = mod(d * (2 - ext_j - jump), Xp);
   R[ADDR_JUMP] = jump;
   const long vi0 = mod(-c0, ext_i), ri0 = d > 0 ? vi0 : ext_i - 1 - vi0;
-  const long rj0 = d > 0 ? 0 : ext_j - 1, zk0 = fz.mirror_k ? Nk - 1 : 0;
+  const long rj0 = d > 0 ? 0 : ext_j - 1, zk0 = fz.mirror_k ? Nk - 1 : s0;
   R[ADDR_VI0] = vi0;
   R[ADDR_CI0] = CI * ri0;
   R[ADDR_MS0] = mod(ri0 + rj0 + zk0, Xp);
@@ -131,12 +137,12 @@ FrameProgram program_frame(const FrameSpec& f) {
   const int F = P.dda_frac_bits;
   const int64_t lim = int64_t(1) << (P.dda_bits - 1);
   std::vector<SliceDDA> slices;
-  for (int k = 0; k < fz.Nk; ++k) {
-    const SliceDDA s = slice_dda(fz, f.kernel, F, k);
+  for (int k = 0; k < int(Nk); ++k) {  // (the streamed slices, from s0)
+    const SliceDDA s = slice_dda(fz, f.kernel, F, k + int(s0));
     for (int64_t v : {s.T0i, s.T0j, s.D, s.A})
       if (v >= lim || v < -lim)
-        throw DriverError("view.distance", "slice " + std::to_string(k) + "'s DDA constants (sigma " +
-                                               std::to_string(fz.sigma(k)) + ", T0 " + std::to_string(std::ldexp(double(s.T0i), -F)) +
+        throw DriverError("view.distance", "slice " + std::to_string(k + s0) + "'s DDA constants (sigma " +
+                                               std::to_string(fz.sigma(k + int(s0))) + ", T0 " + std::to_string(std::ldexp(double(s.T0i), -F)) +
                                                ", " + std::to_string(std::ldexp(double(s.T0j), -F)) + ") exceed the core's " +
                                                std::to_string(P.dda_bits) + "-bit DDA");
     const uint32_t a = kSliceTable + 4u * uint32_t(k);
@@ -158,7 +164,7 @@ FrameProgram program_frame(const FrameSpec& f) {
     if (!P.weight_table) throw DriverError("kernel.name", "the core was built without weight tables");
     const int phases = 1 << Pb, words = P.weight_words_per_phase();
     std::vector<int> w(size_t(2 * words), 0);
-    for (int k = 0; k < fz.Nk; ++k)
+    for (int k = 0; k < int(Nk); ++k)
       for (int ph = 0; ph < phases; ++ph) {
         std::fill(w.begin(), w.end(), 0);
         fixed_weights(f.kernel, ph, Pb, slices[size_t(k)].inv_sigma(), P.fmt.weight_frac_bits, w.data());

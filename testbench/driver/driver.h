@@ -52,6 +52,11 @@ struct FrameProgram {
   std::array<int64_t, hw::kScalarCount> reg{};
   int64_t get(hw::Reg r) const { return reg[r]; }
   long read_cycles() const { return long(reg[hw::EXT_K]) * long(reg[hw::SLICE_CYCLES]); }
+  // The first slice streamed (sheared k): 0, or for a part of a view that starts past the eye
+  // (Factorization::k_first > 0) the first slice its k-taps read. The stream is then the
+  // sub-volume of the slices from it on: the core counts its slices from 0 there, so the sample
+  // it reports on its slice k' is the frame's slice first_slice + k'.
+  int first_slice = 0;
 };
 
 // What the frame needs: the core it runs on, the volume's layout, the view.

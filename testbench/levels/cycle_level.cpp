@@ -37,6 +37,7 @@ class Monitor : public sc_core::sc_module {
   }
   Cosim* cosim = nullptr;  // the frame's checker (null between frames)
   long frame_start_edge = 0;
+  int k_offset = 0;  // the frame's first streamed slice (FrameProgram::first_slice): the core counts from it
   bool mismatch = false;
 
  private:
@@ -45,7 +46,7 @@ class Monitor : public sc_core::sc_module {
     if (!cosim || mismatch) return;
     for (int n = 0; n < sys_.core.params().Np; ++n) {
       const SampleTrace& s = sys_.smp[size_t(n)].read();
-      if (s.valid && !cosim->step_sample({n, s.i, s.j, s.k, s.u, s.w, int64_t(s.s)}, cycle)) mismatch = true;
+      if (s.valid && !cosim->step_sample({n, s.i, s.j, s.k + k_offset, s.u, s.w, int64_t(s.s)}, cycle)) mismatch = true;
       const BaseWrite& w = sys_.bp_wreq[size_t(n)].read();
       if (w.we && !cosim->step_write({n, w.addr, w.data.a, w.data.r, w.data.g, w.data.b}, cycle)) mismatch = true;
     }
@@ -187,6 +188,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   std::unique_ptr<WaveProbe> probe;
   host.on_start = [&](int f) {
     mon.frame_start_edge = host.edge();
+    mon.k_offset = host.frames()[size_t(f)].program.first_slice;
     if (lockstep) lockstep->frame_start_edge = host.edge();
     if (probe) probe->sideband = SideBandDecoder(host.frames()[size_t(f)].program, params.Np);
     cosim = cosims[size_t(f)].get();
