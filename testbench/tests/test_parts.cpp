@@ -237,6 +237,14 @@ TEST(ViewPartsBitExact, GoldenFixedTlmAndCycleOnAReducedSizeMultiPartView) {
     for (size_t n = 0; n < c["passes"].size(); ++n) EXPECT_EQ(t["passes"][n]["cycles"], c["passes"][n]["cycles"]);
     if (v.size() == 3) {
       EXPECT_GT(g["k_first"].get<int>(), 0) << "a part starts past the eye's plane";
+      // ... and its pass streams only the slices from the first its taps read: fewer read cycles
+      // than the pass of the part that starts at slice 0
+      long fewest = 1L << 60, most = 0;
+      for (const auto& ps : c["passes"]) {
+        fewest = std::min(fewest, ps["read_cycles"].get<long>());
+        most = std::max(most, ps["read_cycles"].get<long>());
+      }
+      EXPECT_LT(fewest, most);
     }
   }
 }
