@@ -228,7 +228,8 @@ printf 'mine\n' >"$W/notes.txt"
 PPCONV_PROGRESS_AFTER_S=0 run_bg 'of at most [0-9]+ cycles' INT render builtin:sphere256 --level cycle --waves "$W/w.fst" --out "$W"
 check "SIGINT at the cycle level: exit 130" test "$rc" -eq 130
 check "... within a second of the signal (${stop_s} ms)" test "$stop_s" -lt 1000
-check "... says where it stopped" grep -qE 'interrupted by SIGINT at cycle [0-9]+ of at most [0-9]+, slice [0-9]+ of 256' "$T/err.txt"
+check "... says where it stopped" grep -qE 'interrupted by SIGINT at cycle [0-9]+ of at most [0-9]+, slice [0-9]+ of 256' "$T/err.txt" ||
+  { echo "    (its stderr:)"; sed 's/^/    /' "$T/err.txt"; ls -A "$W" | sed 's/^/    (in the folder) /'; }
 check "... leaves the earlier final.exr untouched" test "$(cat "$W/final.exr")" = earlier
 check "... leaves the earlier report.json untouched" test "$(cat "$W/report.json")" = earlier
 check "... leaves the user's file untouched" test "$(cat "$W/notes.txt")" = mine

@@ -246,6 +246,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     // sc_start in slices of simulated time (sc_start continues where it stopped), each about 50 ms
     // of wall time: between them the progress line, and a SIGINT or SIGTERM stops the run here
     // (the waves closed, so that what was simulated opens in GTKWave).
+    InterruptPoller poller;  // (this loop stops the run itself on a signal, between its steps)
     Progress progress(opt.core == "rtl" ? "rtl" : "cycle", "cycles", uint64_t(bound), opt.progress);
     // a run of over a minute says so (PPCONV_WARN_AFTER_S sets the limit, for the tests)
     const char* warn_env = std::getenv("PPCONV_WARN_AFTER_S");

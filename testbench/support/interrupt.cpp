@@ -18,6 +18,7 @@ volatile std::sig_atomic_t g_signal = 0;
 volatile std::sig_atomic_t g_count = 0;
 std::atomic<int> g_critical{0};
 std::atomic<bool> g_ack{false};
+std::atomic<int> g_polling{0};  // InterruptPollers alive
 std::mutex g_mu;
 std::set<std::string>& temporaries() {
   static std::set<std::string> t;
@@ -67,12 +68,13 @@ void install_interrupt_handling(double grace_s) {
       using clock = std::chrono::steady_clock;
       while (g_signal == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
       const auto t0 = clock::now();
-      while (g_count < 2 && std::chrono::duration<double>(clock::now() - t0).count() < grace_s)
+      while (g_count < 2 && g_polling.load() == 0 && !g_ack.load() &&
+             std::chrono::duration<double>(clock::now() - t0).count() < grace_s)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       // a dump being closed, the outputs being renamed, or the run stopping by itself: let it
       // finish (at most 30 s; a second signal ends it at once)
       const auto t1 = clock::now();
-      while ((g_critical.load() > 0 || g_ack.load()) && g_count < 2 &&
+      while ((g_critical.load() > 0 || g_ack.load() || g_polling.load() > 0) && g_count < 2 &&
              std::chrono::duration<double>(clock::now() - t1).count() < 30)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       stop_now(g_signal);
@@ -89,6 +91,8 @@ void interrupt_reset_in_child() {
 }
 
 CriticalSection::CriticalSection() { ++g_critical; }
+InterruptPoller::InterruptPoller() { ++g_polling; }
+InterruptPoller::~InterruptPoller() { --g_polling; }
 CriticalSection::~CriticalSection() { --g_critical; }
 int interrupt_exit_status() { return g_signal ? 128 + g_signal : 0; }
 

@@ -42,6 +42,18 @@ class CriticalSection {
   CriticalSection& operator=(const CriticalSection&) = delete;
 };
 
+// While one is alive the run polls interrupted() itself, often (the cycle level between its steps
+// of simulated time): after a signal the watchdog waits for it to stop by itself (up to 30 s, as
+// for a CriticalSection) instead of stopping it after the grace, so that a loaded machine, on
+// which one step may outlast the grace, still gets the waves closed and the message saying where.
+class InterruptPoller {
+ public:
+  InterruptPoller();
+  ~InterruptPoller();
+  InterruptPoller(const InterruptPoller&) = delete;
+  InterruptPoller& operator=(const InterruptPoller&) = delete;
+};
+
 // Thrown by a level that stopped cleanly on a signal; `where` says where (cycle, slice).
 class Interrupted : public std::runtime_error {
  public:
