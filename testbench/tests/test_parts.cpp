@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "frontend/render.h"
+#include "golden/error.h"
 #include "golden/shearwarp.h"
 #include "levels/child.h"
 #include "levels/levels.h"
@@ -249,3 +250,48 @@ TEST(ViewPartsBitExact, GoldenFixedTlmAndCycleOnAReducedSizeMultiPartView) {
   }
 }
 
+// Random views (a fixed seed): perspective eyes anywhere outside small boxes of random sides.
+// Each either is refused with one InputError naming view.distance (an eye inside or on the box)
+// or renders: every pixel whose ray caster ray sees the volume belongs to a part, and golden-fixed
+// stays close to golden-float (PSNR above 60 dB; measured 82 dB at worst, 2026-12-20).
+TEST(ViewParts, RandomEyesAroundRandomBoxes) {
+  uint64_t st = 0x9e3779b97f4a7c15ull;
+  auto rnd = [&st] {
+    st ^= st << 13, st ^= st >> 7, st ^= st << 17;
+    return double(st % 1000000) / 1e6;
+  };
+  int rendered = 0, multi = 0, refused = 0;
+  double worst = 1e9;
+  for (int n = 0; n < 60; ++n) {
+    const int sx = 8 + int(rnd() * 3) * 8, sy = 8 + int(rnd() * 3) * 8, sz = 8 + int(rnd() * 3) * 8;
+    const double yaw = rnd() * 360 - 180, pitch = rnd() * 170 - 85, dist = 0.45 + rnd() * 2.5;
+    const std::vector<std::string> sets = {
+        "volume.name=blobs", "volume.size=[" + std::to_string(sx) + "," + std::to_string(sy) + "," + std::to_string(sz) + "]",
+        "view.image=[40,32]", "view.projection=perspective", "view.yaw=" + std::to_string(yaw),
+        "view.pitch=" + std::to_string(pitch), "view.distance=" + std::to_string(dist), "kernel.name=lagrange3"};
+    Prepared p;
+    try {
+      p = prepare(load_scene("builtin:sphere256", sets));
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("view.distance"), std::string::npos) << e.what();
+      ++refused;
+      continue;
+    }
+    ++rendered;
+    multi += p.multi_part();
+    // every pixel whose ray caster ray sees the volume has a part (the footprints at the seams:
+    // EveryPixelThatSeesTheVolumeHasItsWholeFootprintInItsPart; where a seam meets the volume's
+    // silhouette the texel past the served cells is empty in every part)
+    const Image ref = ray_cast(p);
+    for (int y = 0; y < ref.height; ++y)
+      for (int x = 0; x < ref.width; ++x)
+        if (ref.at(x, y)[3] > 0) {
+          ASSERT_GE(ray_part(p.parts, x, y), 0) << "view " << n << " pixel " << x << "," << y;
+        }
+    const double db = compare_images(render_level(p, "golden-fixed").final_image, shear_warp(p)).psnr_db;
+    EXPECT_GT(db, 60.0) << "view " << n;
+    worst = std::min(worst, db);
+  }
+  std::cout << rendered << " rendered (" << multi << " in parts), " << refused << " refused; golden-fixed against golden-float at worst " << worst << " dB\n";
+  EXPECT_GT(multi, 15);
+}
