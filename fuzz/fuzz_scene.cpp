@@ -9,18 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "frontend/report_meta.h"
+#include "fuzz/nul_split.h"
 #include "frontend/scene.h"
 #include "golden/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string all(reinterpret_cast<const char*>(data), size);
-  std::vector<std::string> parts;
-  for (size_t a = 0;;) {
-    const size_t b = all.find('\0', a);
-    parts.push_back(all.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
+  const std::vector<std::string> parts =
+      ppconv::fuzz::split_blob(std::string(reinterpret_cast<const char*>(data), size));
   const std::string text = parts.front();
   const std::vector<std::string> sets(parts.begin() + 1, parts.end());
   ppconv::Scene s;

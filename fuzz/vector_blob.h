@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzz/nul_split.h"  // split_blob
 #include "levels/vector_folder.h"
 
 namespace ppconv::fuzz {
@@ -12,17 +13,6 @@ namespace ppconv::fuzz {
 inline std::string vector_file_name(size_t i) {
   const auto& f = vector_folder_files();
   return i < f.size() ? f[i] : "bank" + std::to_string(i - f.size()) + ".hex";
-}
-
-inline std::vector<std::string> split_blob(const std::string& all) {
-  std::vector<std::string> parts;
-  for (size_t a = 0;;) {
-    const size_t b = all.find('\0', a);
-    parts.push_back(all.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return parts;
 }
 
 }  // namespace ppconv::fuzz

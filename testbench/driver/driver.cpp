@@ -67,7 +67,7 @@ FrameProgram program_frame(const FrameSpec& f) {
   // A part that starts past the eye streams only the slices from the first its k-taps read
   // (s0): the sub-volume of sheared slices s0 .. N_k - 1, N_k - s0 slices. Mirrored, those are
   // the real slices 0 .. N_k - 1 - s0 (the volume cut short); otherwise real s0 .. N_k - 1.
-  const long s0 = std::max(0, fz.k_first + f.kernel.first_tap_offset());
+  const long s0 = first_streamed_slice(fz, f.kernel);
   out.first_slice = int(s0);
   const long Nk = fz.Nk - s0;
   if (std::max(ext_i, ext_j) > P.V_max || Nk > P.V_max)

@@ -8,6 +8,7 @@
 // functions (golden/dda.h slice_dda, golden/composite.h fixed_lut, golden/kernel.h fixed_weights),
 // which golden-fixed takes too; the core's per-cycle arithmetic is its own.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
@@ -58,6 +59,12 @@ struct FrameProgram {
   // it reports on its slice k' is the frame's slice first_slice + k'.
   int first_slice = 0;
 };
+
+// The first sheared slice a frame streams: 0, or for a part of a view that starts past the eye
+// (Factorization::k_first > 0) the first slice its k-taps read; the frame streams N_k minus it.
+inline int first_streamed_slice(const Factorization& fz, const Kernel& kernel) {
+  return std::max(0, fz.k_first + kernel.first_tap_offset());
+}
 
 // What the frame needs: the core it runs on, the volume's layout, the view.
 struct FrameSpec {

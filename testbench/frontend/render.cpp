@@ -72,19 +72,17 @@ Prepared prepare(const Scene& scene) {
   p.fz = p.parts.front();
   int base_side = 1;
   double part_sigma = 1;
+  const std::vector<Factorization>* views[] = {&p.parts, &first};
+  for (const auto* parts : views)
+    for (const Factorization& f : *parts)
+      if (f.base_w < 1 || f.base_h < 1)
+        throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
+                         "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
+                             std::to_string(f.base_h) + ")");
   for (const Factorization& f : p.parts) {
     part_sigma = std::max(part_sigma, f.sigma_max());
-    if (f.base_w < 1 || f.base_h < 1)
-      throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
-                       "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
-                           std::to_string(f.base_h) + ")");
     base_side = std::max({base_side, f.base_w, f.base_h});
   }
-  for (const Factorization& f : first)
-    if (f.base_w < 1 || f.base_h < 1)
-      throw InputError(scene.file, scene.view.perspective ? "view.distance" : "view.image",
-                       "the view gives an empty base plane (" + std::to_string(f.base_w) + "x" +
-                           std::to_string(f.base_h) + ")");
   p.cfg = elaborate(d, p.volume.bits, k, scene.format, scene.hardware.pipelines, scene.hardware.memory_cycle_ns,
                     scene.file, scene.hardware.V, base_side, border, part_sigma);
   return p;
@@ -153,8 +151,12 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
       {"banks", Np},
   };
   j["cycles"] = r.cycles ? json(*r.cycles) : json(nullptr);
-  j["frame_cycles_budget"] = c.frame_reads(p.fz);
-  j["frame_voxels"] = c.frame_voxels(p.fz);
+  uint64_t voxels = 0;  // (a view in parts: every pass's)
+  if (!p.multi_part()) voxels = c.frame_voxels(p.fz);
+  for (const Factorization& part : p.parts)
+    if (p.multi_part()) voxels += c.frame_voxels(part);
+  j["frame_cycles_budget"] = voxels / uint64_t(c.Np);
+  j["frame_voxels"] = voxels;
   j["wall_s"] = r.wall_s;
   j["wall_cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
   j["samples"] = r.samples;

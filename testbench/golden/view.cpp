@@ -447,11 +447,7 @@ std::vector<Factorization> factorize_view(const ViewSpec& v, std::array<int, 3> 
       set_warp(fz);
       parts.push_back(fz);
     }
-  for (size_t n = 0; n < parts.size(); ++n) {
-    parts[n].part = int(n);
-    parts[n].parts = int(parts.size());
-    parts[n].split = true;
-  }
+  for (Factorization& f : parts) f.split = true;
   if (parts.empty()) throw InputError(file, "view.distance", "no ray of the image meets the volume");
   return parts;
 }

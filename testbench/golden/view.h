@@ -49,12 +49,12 @@ struct Factorization {
   Mat3 warp{};                 // base plane (u, w, 1) -> image (x w, y w, w)
   Vec3 view_dir{};             // object-space viewing direction (eye to centre)
 
-  // A part of a view whose rays span several principal axes (factorize_view): part `part` of
-  // `parts`, the rays whose principal axis is axis_k, in the direction mirror_k gives. Its first
-  // slice k_first is past the eye's plane and where its rays can first meet the served cells;
-  // the base plane lies on it, and the slices before it carry no samples.
-  int part = 0, parts = 1;
-  bool split = false;  // from factorize_view's parts (even when one part remains): owns_ray tests the ray
+  // A part of a view whose rays span several principal axes (factorize_view): the rays whose
+  // principal axis is axis_k, in the direction mirror_k gives (split: owns_ray tests each ray,
+  // even when one part remains). Its first slice k_first is past the eye's plane and where its
+  // rays can first meet the served cells; the base plane lies on it, and the slices before it
+  // carry no samples.
+  bool split = false;
   int k_first = 0;
 
   double sigma(int k) const {

@@ -32,9 +32,11 @@ struct Config {
   long k_delay() const { return core.k_delay_capacity; }
   long left_folding_delay() const { return core.left_folding_capacity; }
   int folding_delay() const { return core.folding_delay; }
-  // The voxels a frame streams for this view, and the read cycles: that over N_p.
+  // The voxels a frame streams for this view (a part that starts past the eye: its slices from
+  // first_streamed_slice on), and the read cycles: that over N_p.
   uint64_t frame_voxels(const Factorization& fz) const {
-    return uint64_t(layout.ext[size_t(fz.axis_i)]) * uint64_t(layout.ext[size_t(fz.axis_j)]) * uint64_t(fz.Nk);
+    return uint64_t(layout.ext[size_t(fz.axis_i)]) * uint64_t(layout.ext[size_t(fz.axis_j)]) *
+           uint64_t(fz.Nk - first_streamed_slice(fz, kernel));
   }
   uint64_t frame_reads(const Factorization& fz) const { return frame_voxels(fz) / uint64_t(Np); }
 };

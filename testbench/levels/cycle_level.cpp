@@ -382,16 +382,17 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
   r.baseplane = f.baseplane;
   r.samples = f.samples;
   r.cycles = f.cycles;
+  // a view in parts: each pass's figures; the frame's are their sums (below)
+  long w_sum = 0, st_sum = 0, rd_sum = 0, pre_sum = 0, lat_sum = 0, total = 0;
+  uint64_t vox_sum = 0, samples = 0;
   if (p.multi_part()) {
     nlohmann::json passes = nlohmann::json::array();
-    long total = 0;
-    uint64_t samples = 0;
     for (const CycleFrame& o : c.frames) {
       r.part_baseplanes.push_back(o.baseplane);
       passes.push_back({{"cycles", o.cycles}, {"register_write_cycles", o.register_write_cycles},
                         {"read_cycles", o.read_cycles}, {"samples", o.samples}});
-      total += o.cycles;
-      samples += o.samples;
+      total += o.cycles, samples += o.samples, w_sum += o.register_write_cycles, st_sum += o.stream_cycles;
+      rd_sum += o.read_cycles, pre_sum += o.preamble, lat_sum += o.latency, vox_sum += o.voxels;
     }
     r.cycles = total;
     r.samples = samples;
@@ -408,18 +409,11 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
                       {"row_cycles", f.row_cycles},
                       {"slice_cycles", f.slice_cycles},
                       {"formula", "cycles = register writes + voxels/N_p + L"}};
-  if (p.multi_part()) {
-    // a view in parts: the frame is its passes, each term their sum (the formula holds for each
-    // pass, so for the sum)
-    long w = 0, st = 0, rd = 0, pre = 0, lat = 0;
-    uint64_t vox = 0;
-    for (const CycleFrame& o : c.frames)
-      w += o.register_write_cycles, st += o.stream_cycles, rd += o.read_cycles, pre += o.preamble, lat += o.latency,
-          vox += o.voxels;
-    r.extra["frame"] = {{"register_write_cycles", w}, {"stream_cycles", st}, {"read_cycles", rd}, {"voxels", vox},
-                        {"voxels_per_pipeline", vox / uint64_t(p.cfg.Np)}, {"preamble_cycles", pre}, {"latency_L", lat},
+  if (p.multi_part())  // the frame is its passes, each term their sum (the formula holds for each pass)
+    r.extra["frame"] = {{"register_write_cycles", w_sum}, {"stream_cycles", st_sum}, {"read_cycles", rd_sum},
+                        {"voxels", vox_sum}, {"voxels_per_pipeline", vox_sum / uint64_t(p.cfg.Np)},
+                        {"preamble_cycles", pre_sum}, {"latency_L", lat_sum},
                         {"formula", "cycles = register writes + voxels/N_p + L, summed over the passes"}};
-  }
   r.extra["cross_check"] = {{"against", "golden-fixed"},
                             {"observation", "every sample on the core's trace port, every base-plane write, the base plane"},
                             {"result", c.mismatch ? "mismatch" : "bit-exact"},

@@ -213,6 +213,8 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
   const TlmResult t = run_tlm_frames(frames, opt);
   RenderRun r;
   r.baseplane = t.baseplane;
+  // a view in parts: each pass's figures; the frame's are their sums (below)
+  long w_sum = 0, st_sum = 0, rd_sum = 0, pre_sum = 0, lat_sum = 0;
   if (p.multi_part()) {
     nlohmann::json passes = nlohmann::json::array();
     for (const TlmFrame& f : t.frames) {
@@ -220,6 +222,8 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
       if (t.frames.size() == frames.size()) r.part_baseplanes.push_back(f.baseplane);
       passes.push_back({{"cycles", f.cycles_estimate}, {"register_write_cycles", f.register_write_cycles},
                         {"read_cycles", f.reads}, {"samples", f.samples}});
+      w_sum += f.register_write_cycles, st_sum += f.stream_cycles, rd_sum += f.reads, pre_sum += f.preamble,
+          lat_sum += f.latency;
     }
     r.extra["passes"] = passes;
   }
@@ -234,14 +238,12 @@ RenderRun tlm_render_run(const Prepared& p, const TlmOptions& opt) {
                       {"preamble_cycles", t.preamble},
                       {"latency_L", t.latency},
                       {"formula", "cycles = register writes + voxels/N_p + L (estimated: the sum of the annotated delays)"}};
-  if (p.multi_part()) {
-    // a view in parts: each term summed over its passes
-    long w = 0, st = 0, rd = 0, pre = 0, lat = 0;
-    for (const TlmFrame& f : t.frames) w += f.register_write_cycles, st += f.stream_cycles, rd += f.reads, pre += f.preamble, lat += f.latency;
+  if (p.multi_part()) {  // each term summed over the passes
     uint64_t vox = 0;
     for (const Factorization& f : p.parts) vox += p.cfg.frame_voxels(f);
-    r.extra["frame"] = {{"register_write_cycles", w}, {"stream_cycles", st}, {"read_cycles", rd}, {"voxels", vox},
-                        {"voxels_per_pipeline", vox / uint64_t(p.cfg.Np)}, {"preamble_cycles", pre}, {"latency_L", lat},
+    r.extra["frame"] = {{"register_write_cycles", w_sum}, {"stream_cycles", st_sum}, {"read_cycles", rd_sum},
+                        {"voxels", vox}, {"voxels_per_pipeline", vox / uint64_t(p.cfg.Np)},
+                        {"preamble_cycles", pre_sum}, {"latency_L", lat_sum},
                         {"formula", "cycles = register writes + voxels/N_p + L, summed over the passes (estimated)"}};
   }
   r.extra["tlm"] = {{"transactions", t.transactions},
