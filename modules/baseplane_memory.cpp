@@ -21,6 +21,17 @@ void BaseplaneMemory::clear(int w, int h) {
   std::fill(mem_.begin(), mem_.begin() + std::min(mem_.size(), size_t(w) * size_t(h)), Accum{});
 }
 
+void BaseplaneMemory::load(int w, int h, const std::vector<Accum>& words) {
+  const size_t n = size_t(w) * size_t(h);
+  if (words.size() != n || n > mem_.size()) {
+    SC_REPORT_ERROR("ppconv/baseplane_memory", "a load of the wrong size");
+    return;
+  }
+  w_ = w;
+  h_ = h;
+  std::copy(words.begin(), words.end(), mem_.begin());
+}
+
 void BaseplaneMemory::end_of_elaboration() {
   rreq_ = links(rreq_i);
   rdata_ = links(rdata_o);

@@ -20,8 +20,10 @@ class BaseplaneMemory : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_in<BaseWrite>> wreq_i{"wreq_i"};
 
   BaseplaneMemory(sc_core::sc_module_name name, int ports, size_t words);
-  // The host's side: clear for a frame of w x h pixels, read a pixel.
+  // The host's side: clear for a frame of w x h pixels, or load it with w x h words (a frame that
+  // continues a base plane: a window of slices), read a pixel.
   void clear(int w, int h);
+  void load(int w, int h, const std::vector<Accum>& words);
   const Accum& at(int u, int w) const { return mem_[size_t(w) * size_t(w_) + size_t(u)]; }
   int width() const { return w_; }
   int height() const { return h_; }

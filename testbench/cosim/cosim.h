@@ -17,6 +17,8 @@
 
 namespace ppconv {
 
+class FixedCompositor;
+
 // A sample entering rendering pipeline `lane`: its slot (i, j, k), its ray (u, w) and its value.
 struct ObservedSample {
   int lane = 0;
@@ -54,6 +56,10 @@ struct CosimFrame {
   const TransferFunction* transfer = nullptr;
   bool border = false;
   int Np = 1;  // the deskew's contract: slot i goes to rendering pipeline i mod N_p
+  // A window of slices (--window-slices): the core composites the slices first .. last only, onto
+  // `start` (golden-fixed's base plane of the slices before); -1: the whole frame onto a clear one.
+  int window_first = -1, window_last = -1;
+  const FixedCompositor* start = nullptr;
 };
 
 // The golden-fixed checker: renders the frame with golden-fixed, then expects every enabled sample

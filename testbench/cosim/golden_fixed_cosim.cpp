@@ -1,5 +1,6 @@
 #include <array>
 #include <sstream>
+#include <stdexcept>
 
 #include "cosim/cosim.h"
 #include "golden/composite.h"
@@ -29,9 +30,23 @@ class GoldenFixedCosim : public Cosim {
       }
     } sink;
     sink.c = this;
-    const auto g = shearwarp_fixed(*f.volume, fz_, f.kernel, f.fmt, *f.transfer, &sink, f.border);
-    golden_samples_ = g.samples;
-    golden_ = g.baseplane;
+    if (f.window_first >= 0) {
+      // a window of slices: golden-fixed's samples of the window, composited onto the base plane
+      // the core starts from
+      if (!f.start) throw std::logic_error("make_golden_fixed_cosim: a window of slices needs its start");
+      ref_ = *f.start;
+      FixedCompositor g = *f.start;
+      FixedSlices win;
+      win.first = f.window_first;
+      win.last = f.window_last;
+      win.onto = &g;
+      golden_samples_ = shearwarp_fixed(*f.volume, fz_, f.kernel, f.fmt, *f.transfer, &sink, f.border, win).samples;
+      golden_ = g.image();
+    } else {
+      const auto g = shearwarp_fixed(*f.volume, fz_, f.kernel, f.fmt, *f.transfer, &sink, f.border);
+      golden_samples_ = g.samples;
+      golden_ = g.baseplane;
+    }
     lanes_.resize(64);
   }
 

@@ -67,9 +67,26 @@ FrameProgram program_frame(const FrameSpec& f) {
   // A part that starts past the eye streams only the slices from the first its k-taps read
   // (s0): the sub-volume of sheared slices s0 .. N_k - 1, N_k - s0 slices. Mirrored, those are
   // the real slices 0 .. N_k - 1 - s0 (the volume cut short); otherwise real s0 .. N_k - 1.
-  const long s0 = first_streamed_slice(fz, f.kernel);
+  //
+  // A window of slices first .. last streams the slices its k-taps read, s0 = first + the first
+  // tap offset .. s1 = last + the last tap offset (within the volume); the real slices z0 ..
+  // (mirrored: z0 = N_k - 1 - s0, down).
+  const bool window = f.window_first >= 0;
+  const int off_k = f.kernel.first_tap_offset();
+  long s0 = first_streamed_slice(fz, f.kernel), s1 = fz.Nk - 1;
+  if (window) {
+    if (f.window_first < fz.k_first || f.window_last < f.window_first || f.window_last >= fz.Nk)
+      throw DriverError("--window-slices", "the window " + std::to_string(f.window_first) + ":" +
+                                               std::to_string(f.window_last) + " is not within the frame's slices " +
+                                               std::to_string(fz.k_first) + ":" + std::to_string(fz.Nk - 1));
+    s0 = std::max<long>(s0, f.window_first + off_k);
+    s1 = std::min<long>(s1, f.window_last + off_k + f.kernel.M - 1);
+    out.window_first = f.window_first;
+    out.window_last = f.window_last;
+  }
   out.first_slice = int(s0);
-  const long Nk = fz.Nk - s0;
+  const long Nk = s1 - s0 + 1;
+  const long z0 = fz.mirror_k ? fz.Nk - 1 - s0 : s0;
   if (std::max(ext_i, ext_j) > P.V_max || Nk > P.V_max)
     throw DriverError("hardware.V", "the volume's extents exceed the core's largest side " + std::to_string(P.V_max));
   if (fz.base_w > P.base_max || fz.base_h > P.base_max)
@@ -94,7 +111,8 @@ FrameProgram program_frame(const FrameSpec& f) {
   R[SLICE_CYCLES] = ext_i * ext_j / Np;
   // The rotation: bank (x + y + z) mod N_p of virtual pipeline p must be p (d = +1) or N_p - 1 - p.
   // (bank (i + j + z) mod N_p with z = s0 + the stream's slice: the rotation starts at s0)
-  const long c0 = d > 0 ? mod(s0, Np) : mod(2 - Nk, Np);
+  // (mirrored, the stream's slice k' is the real slice z0 - k'; the rotation is then 1 - z0)
+  const long c0 = d > 0 ? mod(z0, Np) : mod(1 - z0, Np);
   // The preamble: the chains of slice 0's first slots start before it (k-chains of slot 0 on
   // slice -below; j-chains of its lowest or highest slot in the rows before, ARCHITECTURE.md).
   long start = -long(below) * ext_j;
@@ -120,7 +138,7 @@ FrameProgram program_frame(const FrameSpec& f) {
   R[ADDR_SLICE_MS] = mod(d * (2 - ext_j - jump), Xp);
   R[ADDR_JUMP] = jump;
   const long vi0 = mod(-c0, ext_i), ri0 = d > 0 ? vi0 : ext_i - 1 - vi0;
-  const long rj0 = d > 0 ? 0 : ext_j - 1, zk0 = fz.mirror_k ? Nk - 1 : s0;
+  const long rj0 = d > 0 ? 0 : ext_j - 1, zk0 = z0;
   R[ADDR_VI0] = vi0;
   R[ADDR_CI0] = CI * ri0;
   R[ADDR_MS0] = mod(ri0 + rj0 + zk0, Xp);
@@ -138,7 +156,18 @@ FrameProgram program_frame(const FrameSpec& f) {
   const int64_t lim = int64_t(1) << (P.dda_bits - 1);
   std::vector<SliceDDA> slices;
   for (int k = 0; k < int(Nk); ++k) {  // (the streamed slices, from s0)
-    const SliceDDA s = slice_dda(fz, f.kernel, F, k + int(s0));
+    SliceDDA s = slice_dda(fz, f.kernel, F, k + int(s0));
+    if (window && (k + s0 < f.window_first || k + s0 > f.window_last) && s.D > 0) {
+      // A streamed slice outside the window: convolved (the window's k-taps read it) but not
+      // composited. Its slot-0 boundary moves whole base-plane pixels, past the ray of its last
+      // slot (SLOT_HI_I): every slot keeps its remainder, so its enable and phase and the weights
+      // the i- and j-groups use, but its ray lies left of the base plane (u < 0) and the core's
+      // base-plane test disables it.
+      const int64_t one = int64_t(1) << F;
+      const int64_t top = s.T0i + int64_t(R[SLOT_HI_I]) * s.D;
+      const int64_t ray_top = (top + one - 1) >> F;  // ceil(top / 2^F), as the DDA rounds
+      if (ray_top >= 0) s.T0i -= (ray_top + 1) * one;
+    }
     for (int64_t v : {s.T0i, s.T0j, s.D, s.A})
       if (v >= lim || v < -lim)
         throw DriverError("view.distance", "slice " + std::to_string(k + s0) + "'s DDA constants (sigma " +

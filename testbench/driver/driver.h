@@ -58,6 +58,9 @@ struct FrameProgram {
   // sub-volume of the slices from it on: the core counts its slices from 0 there, so the sample
   // it reports on its slice k' is the frame's slice first_slice + k'.
   int first_slice = 0;
+  // A window of slices (FrameSpec::window): the frame's slices it composites, first .. last
+  // (sheared k; -1: every slice), and the slices it streams, first_slice .. first_slice + N_K - 1.
+  int window_first = -1, window_last = -1;
 };
 
 // The first sheared slice a frame streams: 0, or for a part of a view that starts past the eye
@@ -75,6 +78,10 @@ struct FrameSpec {
   const TransferFunction* transfer = nullptr;
   bool border = false;         // serve the border slots (every sample whose taps touch the volume)
   hw::Fault fault = hw::FAULT_NONE;
+  // A window of slices (--window-slices FIRST:LAST, sheared k of the frame; -1: the whole frame):
+  // the stream is the sub-volume of the slices the window's k-taps read, and the streamed slices
+  // outside the window are convolved but not composited (ARCHITECTURE.md "A window of slices").
+  int window_first = -1, window_last = -1;
 };
 
 // A frame the core cannot run: the scene key it comes from and why.

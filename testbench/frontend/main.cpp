@@ -77,6 +77,16 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
   // Progress goes to stderr only once the input is known good: a bad input stays one line.
   set_phase("the preparation of " + scene.file + " (loading the volume, the view)");
   const Prepared p = prepare(scene);
+  if (copt.window_first >= 0) {  // a window of slices: of a one-part view, within its slices
+    const std::string w = std::to_string(copt.window_first) + ":" + std::to_string(copt.window_last);
+    if (p.multi_part())
+      throw InputError(w, "--window-slices", "this view is rendered in " + std::to_string(p.parts.size()) +
+                                                 " parts (its rays span several principal axes); a window of slices is "
+                                                 "of a one-part view");
+    if (copt.window_first < p.fz.k_first || copt.window_last >= p.fz.Nk)
+      throw InputError(w, "--window-slices", "the frame's slices are " + std::to_string(p.fz.k_first) + ":" +
+                                                 std::to_string(p.fz.Nk - 1));
+  }
   if (scene.hardware.border_slots && !p.cfg.border)
     std::fprintf(stderr, "ppconv: note: %s: hardware.border_slots: the volume's side of 1024 leaves no room for the "
                          "border slots; this frame streams the paper's slots\n", scene.file.c_str());
@@ -153,6 +163,17 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
                     r.extra["sim_cycles_per_s"].get<double>() / 1e6, r.extra["simulation_s"].get<double>());
       std::printf("  rate        %.3f M cycles/s wall (cycles / the level's wall time, %.3f s)\n",
                   r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0, r.wall_s);
+    }
+    if (r.extra.contains("window")) {
+      const auto& w = r.extra["window"];
+      std::printf("window        slices %ld:%ld at %s (streamed %ld:%ld), %ld of the frame's %ld cycles simulated; "
+                  "golden-fixed the slices before and after (%.3f s)\n",
+                  w["slices"][0].get<long>(), w["slices"][1].get<long>(), level.c_str(), w["streamed_slices"][0].get<long>(),
+                  w["streamed_slices"][1].get<long>(), w["simulated_cycles"].get<long>(), w["frame_cycles"].get<long>(),
+                  w["golden_fixed_s"].get<double>());
+      std::printf("  saved       %.3f s of simulation (estimated: the whole frame at this run's rate, %.3f s)\n",
+                  w["saved_s_estimated"].get<double>(), w["full_frame_simulation_s_estimated"].get<double>());
+      std::printf("  cycles      a full run's: this run's clock edge e is its e + %ld\n", w["edge_offset"].get<long>());
     }
     if (r.extra.contains("cross_check")) {
       const auto& cc = r.extra["cross_check"];
@@ -261,6 +282,11 @@ int main(int argc, char** argv) {
                      "comma-separated name prefixes to dump, e.g. top.pipe[1] or top.pipe[0].i_group,top.address_generator "
                      "(default: everything)");
   render->add_option("--waves-window", waves_window, "FIRST:LAST cycles to dump (default: the whole frame)");
+  std::string window_slices;
+  render->add_option("--window-slices", window_slices,
+                     "cycle and rtl levels: simulate only the slices FIRST:LAST (sheared k, 0 in front) of a one-part "
+                     "view; golden-fixed composites the slices before and after them, bit-exact, and cycle numbers "
+                     "and --waves-window stay a full run's");
   bool lockstep = false;
   std::string coverage;
   render->add_flag("--lockstep", lockstep,
@@ -354,6 +380,19 @@ int main(int argc, char** argv) {
     } else if (*render && (!waves_scope.empty() || !waves_window.empty())) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
+    if (*render && !window_slices.empty()) {
+      const auto colon = window_slices.find(':');
+      const std::string a = window_slices.substr(0, colon), b = colon == std::string::npos ? "" : window_slices.substr(colon + 1);
+      char* end = nullptr;
+      const long first = std::strtol(a.c_str(), &end, 10);
+      const bool ok_a = !a.empty() && *end == 0 && a[0] != '-';
+      const long last = std::strtol(b.c_str(), &end, 10);
+      const bool ok_b = !b.empty() && *end == 0 && b[0] != '-';
+      if (colon == std::string::npos || !ok_a || !ok_b || last < first || last > 1000000)
+        throw ppconv::InputError(window_slices, "--window-slices", "expects FIRST:LAST slices with 0 <= FIRST <= LAST");
+      copt.window_first = int(first);
+      copt.window_last = int(last);
+    }
     copt.progress = !quiet;
     copt.lockstep = lockstep;
     copt.coverage = coverage;
@@ -409,6 +448,12 @@ int main(int argc, char** argv) {
         throw ppconv::InputError(waves, "--waves",
                                  "waves come from the cycle or rtl level, this run is at " + eff_level +
                                      " (add --level cycle or --level rtl)");
+      if (!window_slices.empty() && eff_level != "cycle" && eff_level != "rtl")
+        throw ppconv::InputError(window_slices, "--window-slices",
+                                 "a window of slices is what the cycle or rtl level simulates; this run is at " + eff_level +
+                                     ", which renders the whole frame anyway (add --level cycle or --level rtl)");
+      if (!window_slices.empty() && estimate)
+        throw ppconv::InputError(window_slices, "--window-slices", "--estimate gives the whole frame's figures; give one of them");
       if ((lockstep || !coverage.empty()) && eff_level != "rtl")
         throw ppconv::InputError(lockstep ? "render" : coverage, lockstep ? "--lockstep" : "--coverage",
                                  "only the rtl level has it (--level rtl)");

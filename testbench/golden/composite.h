@@ -57,6 +57,23 @@ class FixedCompositor {
     return img;
   }
   int width() const { return w_; }
+  // A ray's accumulators set from outside: a base plane that holds the slices composited before
+  // (a window of slices continues from it, ARCHITECTURE.md "A window of slices").
+  void set_acc(int u, int w, int64_t a, const std::array<int64_t, 3>& c) {
+    Acc& acc = acc_[size_t(w) * w_ + u];
+    acc.a = int32_t(a);
+    for (int ch = 0; ch < 3; ++ch) acc.c[ch] = int32_t(c[size_t(ch)]);
+  }
+  // The same from an image of this format (image(): its values are exact binary fractions).
+  void load(const Image& img) {
+    for (int y = 0; y < h_; ++y)
+      for (int x = 0; x < w_; ++x) {
+        const auto& px = img.px[size_t(y) * size_t(w_) + size_t(x)];
+        set_acc(x, y, std::llround(std::ldexp(double(px[3]), fm_.alpha_bits)),
+                {std::llround(std::ldexp(double(px[0]), fm_.color_bits)), std::llround(std::ldexp(double(px[1]), fm_.color_bits)),
+                 std::llround(std::ldexp(double(px[2]), fm_.color_bits))});
+      }
+  }
   int64_t alpha_acc(int u, int w) const { return acc_[size_t(w) * w_ + u].a; }
   std::array<int64_t, 3> color_acc(int u, int w) const {
     const Acc& acc = acc_[size_t(w) * w_ + u];

@@ -41,9 +41,21 @@ struct FixedSampleSink {
   virtual void sample(int i, int j, int k, int u, int w, int s) = 0;
 };
 
+class FixedCompositor;
+// A window of slices for golden-fixed: only the samples of slices first .. last (sheared k) are
+// composited (and shown to the sink, and counted), onto `onto` when given (a base plane that holds
+// the slices before: its accumulators are kept and the result is its image), and the slices past
+// last + the kernel's k-taps are not convolved. (The level runners' --window-slices: golden-fixed
+// renders the slices before and after the window, ARCHITECTURE.md "A window of slices".)
+struct FixedSlices {
+  int first = 0, last = 1 << 30;
+  FixedCompositor* onto = nullptr;
+};
+
 // border: also the slots outside [0, N) whose taps touch the volume (along i and j).
 ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kernel, const Formats& fm,
-                                const TransferFunction& tf, FixedSampleSink* sink = nullptr, bool border = false);
+                                const TransferFunction& tf, FixedSampleSink* sink = nullptr, bool border = false,
+                                const FixedSlices& slices = {});
 
 // The 2D warp of the base-plane image to the final image (affine or projective, bilinear).
 Image warp_to_final(const Image& base, const Factorization& fz, int width, int height);

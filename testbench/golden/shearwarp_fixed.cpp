@@ -11,13 +11,14 @@
 namespace ppconv {
 
 ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, const Kernel& kr, const Formats& fm,
-                                const TransferFunction& tf, FixedSampleSink* sink, bool border) {
+                                const TransferFunction& tf, FixedSampleSink* sink, bool border, const FixedSlices& win) {
   const int M = kr.M, off = kr.first_tap_offset();
   const int Ni = fz.Ni, Nj = fz.Nj, Nk = fz.Nk;
   const int W = fm.weight_frac_bits, G = fm.guard_bits, P = fm.phase_bits, F = fm.dda_frac_bits;
   const int SB = fm.stage_bits();
   const int vmax = (1 << fm.voxel_bits) - 1;
-  FixedCompositor comp(fm, tf, fz.base_w, fz.base_h);
+  FixedCompositor own(fm, tf, fz.base_w, fz.base_h);
+  FixedCompositor& comp = win.onto ? *win.onto : own;
   ShearWarpResult res;
 
   std::array<long, 3> stride{1, long(vol.dims[0]), long(vol.dims[0]) * vol.dims[1]};
@@ -37,8 +38,10 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
   std::vector<int64_t> a(size_t(Nj) * size_t(si_n));  // a of every i-slot on the volume's rows
   std::vector<int> wi(size_t(si_n) * M), wj(size_t(sj_n) * M), wk(M);
 
+  // The slices composited: [k_lo, k_hi]; they need the b of slices k_lo + off .. k_hi + ahead.
+  const int k_lo = std::max(0, win.first), k_hi = std::min(Nk - 1, win.last);
   WorkPhase phase("golden-fixed", "slices", uint64_t(Nk));  // (the progress line)
-  for (int kp = 0; kp < Nk + ahead; ++kp) {
+  for (int kp = std::max(0, k_lo + off); kp <= k_hi + ahead; ++kp) {
     if (kp < Nk) {
       work_done();
       const int rs = kp % M;
@@ -85,7 +88,7 @@ ShearWarpResult shearwarp_fixed(const Volume& vol, const Factorization& fz, cons
       }
     }
     const int k = kp - ahead;
-    if (k < 0) continue;
+    if (k < k_lo) continue;
     // k-pass and compositing of slice k
     const int ks = k % M;
     fixed_weights(kr, k_phase(kr, P), P, dda[size_t(ks)].inv_sigma(), W, wk.data());

@@ -57,7 +57,8 @@ Config elaborate(const std::array<int, 3>& dims, int voxel_bits, const Kernel& k
   return c;
 }
 
-FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault) {
+FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault, int window_first,
+                           int window_last) {
   FrameSpec fs;
   fs.core = &params;
   fs.layout = p.cfg.layout;
@@ -66,6 +67,8 @@ FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::
   fs.transfer = &p.transfer;
   fs.border = p.cfg.border;
   fs.fault = fault;
+  fs.window_first = window_first;
+  fs.window_last = window_last;
   try {
     return program_frame(fs);
   } catch (const DriverError& e) {

@@ -8,6 +8,8 @@
 #include <memory>
 
 #include "cosim/cosim.h"
+#include "golden/composite.h"
+#include "golden/shearwarp.h"
 #include "golden/error.h"
 #include "support/interrupt.h"
 #include "support/progress.h"
@@ -38,11 +40,12 @@ class Monitor : public sc_core::sc_module {
   Cosim* cosim = nullptr;  // the frame's checker (null between frames)
   long frame_start_edge = 0;
   int k_offset = 0;  // the frame's first streamed slice (FrameProgram::first_slice): the core counts from it
+  long cycle_offset = 0;  // a window of slices: a full run's stream cycle of this run's first
   bool mismatch = false;
 
  private:
   void tick() {
-    const long cycle = edge_++ - frame_start_edge;
+    const long cycle = edge_++ - frame_start_edge + cycle_offset;
     if (!cosim || mismatch) return;
     for (int n = 0; n < sys_.core.params().Np; ++n) {
       const SampleTrace& s = sys_.smp[size_t(n)].read();
@@ -130,11 +133,15 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     for (const Prepared* p : frames) req.max_sigma = std::max(req.max_sigma, p->fz.sigma_max());
     params = derive_core_params(req);
   }
+  const bool window = opt.window_first >= 0;
+  if (window && frames.size() != 1)
+    throw InputError(p0.source, "--window-slices", "this view is rendered in " + std::to_string(frames.size()) +
+                                                       " parts (frames); a window of slices is of a one-part view");
   std::vector<Host::Frame> progs;
   long bound = 2;
   for (const Prepared* p : frames) {
     Host::Frame f;
-    f.program = program_scene(*p, params, opt.fault);
+    f.program = program_scene(*p, params, opt.fault, opt.window_first, opt.window_last);
     f.base_w = p->fz.base_w;
     f.base_h = p->fz.base_h;
     // a frame ends within its writes, preamble, reads and the pipeline's longest drain
@@ -143,6 +150,44 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     progs.push_back(std::move(f));
   }
   if (opt.max_cycles >= 0) bound = opt.max_cycles;
+  // A window of slices: golden-fixed composites the slices before it, the base plane the core
+  // starts from; the full run's program gives the cycle offsets (its extra register writes and
+  // the slices before the stream).
+  CycleFrame::Window win;
+  std::unique_ptr<FixedCompositor> start;
+  FrameProgram full;
+  if (window) {
+    const Prepared& p = p0;
+    const FrameProgram& wp = progs[0].program;
+    full = program_scene(p, params, opt.fault);
+    win.on = true;
+    win.first = opt.window_first;
+    win.last = opt.window_last;
+    win.stream_first = wp.first_slice;
+    win.stream_last = wp.first_slice + int(wp.get(N_K)) - 1;
+    win.register_writes = long(wp.writes.size());
+    win.stream_offset = long(wp.first_slice - full.first_slice) * long(wp.get(SLICE_CYCLES));
+    win.edge_offset = long(full.writes.size()) - long(wp.writes.size()) + win.stream_offset;
+    const auto g0 = std::chrono::steady_clock::now();
+    start = std::make_unique<FixedCompositor>(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
+    if (win.first > 0) {
+      FixedSlices before;
+      before.first = 0;
+      before.last = win.first - 1;
+      before.onto = start.get();
+      win.golden_samples_before =
+          shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, before).samples;
+    }
+    win.golden_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+    auto& words = progs[0].preload;
+    words.resize(size_t(p.fz.base_w) * size_t(p.fz.base_h));
+    for (int w = 0; w < p.fz.base_h; ++w)
+      for (int u = 0; u < p.fz.base_w; ++u) {
+        const auto c = start->color_acc(u, w);
+        words[size_t(w) * size_t(p.fz.base_w) + size_t(u)] = {uint32_t(start->alpha_acc(u, w)), uint32_t(c[0]),
+                                                               uint32_t(c[1]), uint32_t(c[2])};
+      }
+  }
 
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   sc_core::sc_clock clk("clk", sc_core::sc_time(p0.cfg.memory_cycle_ns, sc_core::SC_NS));
@@ -181,6 +226,11 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       cf.transfer = &p.transfer;
       cf.border = p.cfg.border;
       cf.Np = p.cfg.Np;
+      if (window) {
+        cf.window_first = win.first;
+        cf.window_last = win.last;
+        cf.start = start.get();
+      }
       cosims[f] = make_golden_fixed_cosim(cf);
     }
   Cosim* cosim = nullptr;
@@ -189,6 +239,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   host.on_start = [&](int f) {
     mon.frame_start_edge = host.edge();
     mon.k_offset = host.frames()[size_t(f)].program.first_slice;
+    mon.cycle_offset = win.stream_offset;
     if (lockstep) lockstep->frame_start_edge = host.edge();
     if (probe) probe->sideband = SideBandDecoder(host.frames()[size_t(f)].program, params.Np);
     cosim = cosims[size_t(f)].get();
@@ -211,11 +262,16 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
   };
   if (!opt.waves.path.empty() && !rtl.config) {
     // a window that starts after the frame's end would dump nothing: refused before the dump opens
-    if (opt.waves.first > uint64_t(bound))
+    // (a window of slices: the run dumps full-run cycles from edge_offset on)
+    const uint64_t lo = uint64_t(win.edge_offset), hi = uint64_t(bound + win.edge_offset);
+    if (opt.waves.first > hi || (window && opt.waves.last < lo))
       throw InputError(std::to_string(opt.waves.first) + ":" + std::to_string(opt.waves.last), "--waves-window",
-                       "starts after the frame's end (this frame lasts at most " + std::to_string(bound) +
-                           " cycles, cycles 0.." + std::to_string(bound - 1) + ")");
+                       window ? "is outside the cycles this window of slices simulates (" + std::to_string(lo) + ".." +
+                                    std::to_string(hi - 1) + " of the full run)"
+                              : "starts after the frame's end (this frame lasts at most " + std::to_string(bound) +
+                                    " cycles, cycles 0.." + std::to_string(bound - 1) + ")");
     probe = std::make_unique<WaveProbe>("waves", sys, opt.waves, p0.cfg.memory_cycle_ns);
+    probe->cycle_offset = uint64_t(win.edge_offset);
     probe->clk(clk);
     probe->check_scopes();
   }
@@ -351,6 +407,37 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     o.read_cycles = long(hf.reads_after - hf.reads_before) / params.Np;
     o.latency = o.stream_cycles - o.read_cycles;
   }
+  if (window && out[0].cycles > 0) {
+    // The frame's figures from the run's: the full program's extra register writes and the reads
+    // of the slices it did not stream (the frame formula: writes + voxels / N_p + L).
+    CycleFrame& o = out[0];
+    const Prepared& p = p0;
+    win.simulated_cycles = o.cycles;
+    win.samples = o.samples;
+    win.core_baseplane = o.baseplane;
+    const long more_writes = long(full.writes.size()) - win.register_writes;
+    const long more_reads = full.read_cycles() - host.frames()[0].program.read_cycles();
+    o.cycles += more_writes + more_reads;
+    o.register_write_cycles += more_writes;
+    o.stream_cycles += more_reads;
+    o.read_cycles += more_reads;
+    // golden-fixed's slices after the window, onto the base plane the core left
+    const auto g0 = std::chrono::steady_clock::now();
+    FixedCompositor c(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
+    c.load(o.baseplane);
+    if (win.last < p.fz.Nk - 1) {
+      FixedSlices after;
+      after.first = win.last + 1;
+      after.last = p.fz.Nk - 1;
+      after.onto = &c;
+      win.golden_samples_after =
+          shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, after).samples;
+    }
+    win.golden_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
+    o.baseplane = c.image();
+    o.samples = win.golden_samples_before + win.samples + win.golden_samples_after;
+  }
+  if (window) out[0].window = win;
   if (mon.mismatch && cosim && !cosim->errors().empty()) {
     // stopped inside a frame: the frame that was running
     const int f = std::min(host.frame_index(), int(frames.size()) - 1);
@@ -420,7 +507,30 @@ RenderRun cycle_render_run(const Prepared& p, const CycleOptions& opt) {
                             {"first_mismatch", c.first_mismatch}};
   r.extra["sc_reports"] = {{"errors", c.sc_errors}, {"warnings", c.sc_warnings}};
   r.extra["simulation_s"] = c.sim_s;  // sc_start alone (wall_s adds elaboration, loading, golden-fixed)
-  r.extra["sim_cycles_per_s"] = c.sim_s > 0 ? double(*r.cycles) / c.sim_s : 0.0;
+  const long simulated = f.window.on ? f.window.simulated_cycles : *r.cycles;
+  r.extra["sim_cycles_per_s"] = c.sim_s > 0 ? double(simulated) / c.sim_s : 0.0;
+  if (f.window.on) {
+    // what the window saved: the full frame at this run's simulated rate
+    const CycleFrame::Window& w = f.window;
+    const double rate = c.sim_s > 0 ? double(simulated) / c.sim_s : 0.0;
+    const double full_s = rate > 0 ? double(f.cycles) / rate : 0.0;
+    r.extra["window"] = {
+        {"slices", {w.first, w.last}},
+        {"streamed_slices", {w.stream_first, w.stream_last}},
+        {"simulated_cycles", w.simulated_cycles},
+        {"frame_cycles", f.cycles},
+        {"edge_offset", w.edge_offset},
+        {"stream_offset", w.stream_offset},
+        {"samples", {{"golden_fixed_before", w.golden_samples_before}, {"core", w.samples},
+                     {"golden_fixed_after", w.golden_samples_after}}},
+        {"golden_fixed_s", w.golden_s},
+        {"simulation_s", c.sim_s},
+        {"full_frame_simulation_s_estimated", full_s},
+        {"saved_s_estimated", full_s - c.sim_s},
+        {"how", "the core composites the window's slices onto golden-fixed's base plane of the slices before it; "
+                "golden-fixed composites the slices after it onto the base plane the core left; cycle numbers are "
+                "a full run's (edge_offset added to the run's clock edges, stream_offset to its stream cycles)"}};
+  }
   r.extra["resources"] = c.resources;
   if (!c.rtl_config.empty()) {
     r.extra["rtl"] = {{"configuration", c.rtl_config},

@@ -39,6 +39,12 @@ struct CycleOptions {
   WaveOptions waves;  // opt-in: --waves FILE.fst [--waves-scope ...] [--waves-window FIRST:LAST]
   bool progress = false;  // progress lines on stderr for frames of over a million cycles
   hw::TableMode table;    // Tables 1 and 2: identifier weights, no rounding, no compositing
+  // --window-slices FIRST:LAST (sheared k of a one-part view; -1: the whole frame): the level
+  // simulates the stream of the slices the window's k-taps read and composites the window's
+  // slices onto golden-fixed's base plane of the slices before it; golden-fixed composites the
+  // slices after it onto the base plane the core leaves (ARCHITECTURE.md "A window of slices").
+  // Cycle numbers (the cross-check's, the waves' and --waves-window's) are the full run's.
+  int window_first = -1, window_last = -1;
   // Called once the system is elaborated, before the simulation starts (the tables attach their
   // recorders here); the host's frame 0 starts at its edge host.frames()[0].start.
   std::function<void(hw::System&, Host&)> on_elaborate;
@@ -61,6 +67,22 @@ struct CycleFrame {
   uint64_t golden_samples = 0;  // golden-fixed's, as the checker rendered the frame
   Image golden_baseplane;
   bool mismatch = false;
+  // A window of slices: cycles, register_write_cycles, stream_cycles and read_cycles above are the
+  // whole frame's (the simulated run's plus the writes and reads of the slices it did not stream,
+  // by the frame formula); baseplane is the frame's, after golden-fixed's slices past the window.
+  struct Window {
+    bool on = false;
+    int first = 0, last = 0;              // the slices composited by the core
+    int stream_first = 0, stream_last = 0;  // the slices streamed
+    long simulated_cycles = 0;            // the run's own: its register writes, its stream, the drain
+    long register_writes = 0;             // the run's register writes
+    long edge_offset = 0;                 // a full run's clock edge of this run's edge 0 (from its frame start on)
+    long stream_offset = 0;               // a full run's stream cycle of this run's stream cycle 0
+    uint64_t samples = 0;                 // the core's (the window's slices)
+    uint64_t golden_samples_before = 0, golden_samples_after = 0;
+    double golden_s = 0;                  // golden-fixed's slices before and after
+    Image core_baseplane;                 // the base plane the core left
+  } window;
   std::string first_mismatch;  // "rendering pipeline 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
 };
 

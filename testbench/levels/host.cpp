@@ -56,7 +56,8 @@ void Host::tick() {
       Frame& fr = frames_[size_t(f_)];
       if (w_ == 0) {
         fr.first_write = e;
-        sys_.baseplane.clear(fr.base_w, fr.base_h);
+        if (fr.preload.empty()) sys_.baseplane.clear(fr.base_w, fr.base_h);
+        else sys_.baseplane.load(fr.base_w, fr.base_h, fr.preload);
       }
       if (w_ < fr.program.writes.size()) {
         const auto& [addr, data] = fr.program.writes[w_++];

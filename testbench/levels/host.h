@@ -22,6 +22,8 @@ class Host : public sc_core::sc_module {
   struct Frame {
     FrameProgram program;
     int base_w = 0, base_h = 0;
+    // the base plane the frame starts from (a window of slices: the slices before it); empty: clear
+    std::vector<hw::Accum> preload;
     // measured (clock edges, counted from 0 at the first edge)
     long first_write = -1;  // the edge of the first register write
     long start = -1;        // the edge that raised frame_start (the core starts at the next one)

@@ -40,6 +40,8 @@ PartFrames part_frames(const Prepared& p);
 
 // The frame's register writes for a core built with `params` (the host's driver), with a fault of
 // the catalogue; a driver refusal is an InputError naming the scene and its field.
-FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault = hw::FAULT_NONE);
+// window_first, window_last: a window of slices (FrameSpec::window_first).
+FrameProgram program_scene(const Prepared& p, const hw::CoreParams& params, hw::Fault fault = hw::FAULT_NONE,
+                           int window_first = -1, int window_last = -1);
 
 }  // namespace ppconv

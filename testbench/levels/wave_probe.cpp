@@ -91,7 +91,7 @@ void WaveProbe::check_scopes() {
 }
 
 void WaveProbe::tick() {
-  const uint64_t c = cycle_++;
+  const uint64_t c = cycle_++ + cycle_offset;
   if (!w_->active(c)) return;  // outside the window: O(1)
   const CoreParams& P = sys_.core.params();
   const Core& core = sys_.cycle_core();

@@ -45,6 +45,9 @@ class WaveProbe : public sc_core::sc_module {
   void check_scopes();
   uint64_t signals() const { return w_->signals(); }
   SideBandDecoder sideband;  // the running frame's (set by the runner at frame start)
+  // Added to the probe's cycle count (its edges from 0) before the window test and the time
+  // stamp: a run of a window of slices dumps at a full run's cycle numbers. Set before the run.
+  uint64_t cycle_offset = 0;
 
  private:
   void tick();
