@@ -73,7 +73,8 @@ FrameProgram program_frame(const FrameSpec& f) {
   // (mirrored: z0 = N_k - 1 - s0, down).
   const bool window = f.window_first >= 0;
   const int off_k = f.kernel.first_tap_offset();
-  long s0 = first_streamed_slice(fz, f.kernel), s1 = fz.Nk - 1;
+  const long s0_full = first_streamed_slice(fz, f.kernel);
+  long s0 = s0_full, s1 = fz.Nk - 1;
   if (window) {
     if (f.window_first < fz.k_first || f.window_last < f.window_first || f.window_last >= fz.Nk)
       throw DriverError("--window-slices", "the window " + std::to_string(f.window_first) + ":" +
@@ -112,7 +113,11 @@ FrameProgram program_frame(const FrameSpec& f) {
   // The rotation: bank (x + y + z) mod N_p of virtual pipeline p must be p (d = +1) or N_p - 1 - p.
   // (bank (i + j + z) mod N_p with z = s0 + the stream's slice: the rotation starts at s0)
   // (mirrored, the stream's slice k' is the real slice z0 - k'; the rotation is then 1 - z0)
-  const long c0 = d > 0 ? mod(z0, Np) : mod(1 - z0, Np);
+  // A window's stream starts with the rotation a full run has at its slice s0: the full run's
+  // first rotation (s0_full's, below N_p) plus one for each slice before (every slice moves it by
+  // one), so that its pipelines read the same words in the same cycles as a full run's.
+  const long z0_full = fz.mirror_k ? fz.Nk - 1 - s0_full : s0_full;
+  const long c0 = mod((d > 0 ? mod(z0_full, Np) : mod(1 - z0_full, Np)) + (s0 - s0_full), ext_i);
   // The preamble: the chains of slice 0's first slots start before it (k-chains of slot 0 on
   // slice -below; j-chains of its lowest or highest slot in the rows before, ARCHITECTURE.md).
   long start = -long(below) * ext_j;

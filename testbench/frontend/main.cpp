@@ -161,8 +161,11 @@ int cmd_render(const ppconv::Scene& scene, std::string level, const std::string&
       if (sim)
         std::printf("  rate        %.3f M cycles/s simulated (cycles / sc_start time, %.3f s)\n",
                     r.extra["sim_cycles_per_s"].get<double>() / 1e6, r.extra["simulation_s"].get<double>());
-      std::printf("  rate        %.3f M cycles/s wall (cycles / the level's wall time, %.3f s)\n",
-                  r.wall_s > 0 ? *r.cycles / r.wall_s / 1e6 : 0.0, r.wall_s);
+      // (a window of slices: the cycles it simulated)
+      const long ran = r.extra.contains("window") ? r.extra["window"]["simulated_cycles"].get<long>() : *r.cycles;
+      std::printf("  rate        %.3f M cycles/s wall (%s / the level's wall time, %.3f s)\n",
+                  r.wall_s > 0 ? ran / r.wall_s / 1e6 : 0.0, r.extra.contains("window") ? "simulated cycles" : "cycles",
+                  r.wall_s);
     }
     if (r.extra.contains("window")) {
       const auto& w = r.extra["window"];

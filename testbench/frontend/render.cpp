@@ -158,7 +158,10 @@ nlohmann::json make_report(const Prepared& p, const RenderRun& r) {
   j["frame_cycles_budget"] = voxels / uint64_t(c.Np);
   j["frame_voxels"] = voxels;
   j["wall_s"] = r.wall_s;
-  j["wall_cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(double(*r.cycles) / r.wall_s) : json(nullptr);
+  // (a window of slices: the cycles it simulated over its wall time)
+  const double ran = r.extra.contains("window") ? r.extra["window"]["simulated_cycles"].get<double>()
+                                                : r.cycles ? double(*r.cycles) : 0.0;
+  j["wall_cycles_per_s"] = r.cycles && r.wall_s > 0 ? json(ran / r.wall_s) : json(nullptr);
   j["samples"] = r.samples;
   j["samples_per_s"] = r.wall_s > 0 ? double(r.samples) / r.wall_s : 0.0;
   j["peak_rss_bytes"] = peak_rss_bytes();

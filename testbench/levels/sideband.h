@@ -26,7 +26,8 @@ class SideBandDecoder {
         row_(prog.get(hw::ROW_CYCLES)),
         slice_(prog.get(hw::SLICE_CYCLES)),
         d_(prog.get(hw::ORDER) & 1 ? -1 : 1),
-        c0_(int((ext_i_ - prog.get(hw::ADDR_VI0)) % ext_i_)) {}
+        c0_(int((ext_i_ - prog.get(hw::ADDR_VI0)) % ext_i_)),
+        k0_(prog.first_slice) {}
   ShearedPosition at(int32_t id) const {
     ShearedPosition s;
     if (id < 0 || Np_ == 0) return s;
@@ -38,14 +39,14 @@ class SideBandDecoder {
     if (vi < 0) vi += ext_i_;
     s.i = d_ > 0 ? vi : ext_i_ - 1 - vi;
     s.j = d_ > 0 ? r : ext_j_ - 1 - r;
-    s.k = k;
+    s.k = k + k0_;  // (the frame's slice: a stream from a later slice counts from first_slice)
     return s;
   }
 
  private:
   int Np_ = 0, ext_i_ = 1, ext_j_ = 1;
   long row_ = 1, slice_ = 1;
-  int d_ = 1, c0_ = 0;
+  int d_ = 1, c0_ = 0, k0_ = 0;
 };
 
 }  // namespace ppconv

@@ -17,6 +17,8 @@
 #           golden/fixed_error.h, and bit-exact at the tlm and cycle levels
 #   parts   perspective views whose rays span several principal axes (test_parts.cpp): against the
 #           ray caster, at the seams, bit-exact across golden-fixed, tlm and cycle
+#   window  --window-slices (test_window.cpp): a window's outputs, waves and cycle numbers against a
+#           full run's, bit-exact with golden-fixed
 #   slow    the long runs (every built-in scene at full size, 256^3 with 8 and 16 pipelines); not in
 #           the default suite: scripts/test.sh excludes them unless it is given CTest arguments
 function(ppconv_test name label timeout)
@@ -48,6 +50,7 @@ ppconv_test(ppconv_tlm_tests tlm 900 test_tlm.cpp)
 ppconv_test(ppconv_cycle_tests cycle 900 test_cycle.cpp test_tables.cpp test_faults.cpp)
 ppconv_test(ppconv_block_tests blocks 600 test_core_blocks.cpp)
 ppconv_test(ppconv_parts_tests parts 900 test_parts.cpp)
+ppconv_test(ppconv_window_tests window 600 test_window.cpp)
 ppconv_test(ppconv_slow_tests slow 1800 test_slow.cpp)
 ppconv_test(ppconv_extremes_tests extremes 900 test_extremes.cpp)
 ppconv_test(ppconv_extremes_slow_tests slow 1800 test_extremes_slow.cpp)
