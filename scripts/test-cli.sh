@@ -329,6 +329,30 @@ expect_bad "--waves-scope without --waves" "$T/o-wscope" --waves -- render base.
 expect_bad "--waves at a golden level" "$T/o-wgold" --waves -- \
   render base.toml --level golden-float --waves "$T/o-wgold/w.fst" --out "$T/o-wgold"
 
+# --window-slices: the cycle level simulates slices 4..6 only; the image and the frame's cycles are a full run's
+run render base.toml --level cycle --window-slices 4:6 --out "$T/o-window"
+check "render --window-slices exits 0 (cross-checked bit-exact)" test "$rc" -eq 0
+check "the summary says which slices ran at cycle" grep -qF "window        slices 4:6 at cycle" "$T/out.txt"
+json_checks "$T/o-window/report.json" "window report: the slices, the slices streamed and the cycles simulated | j['window']['slices'] == [4, 6] and j['window']['streamed_slices'][0] <= 4 and j['window']['simulated_cycles'] < j['cycles']
+window report: the frame's cycles are the full run's | j['cycles'] == $(python3 -c "import json;print(json.load(open('$T/o-cycle/report.json'))['cycles'])")
+window report: the samples are the full run's | j['samples'] == $(python3 -c "import json;print(json.load(open('$T/o-cycle/report.json'))['samples'])")
+window report: the time saved | j['window']['saved_s_estimated'] >= 0 and j['window']['full_frame_simulation_s_estimated'] > 0
+window report: the run records the window (for --from-report) | j['run']['window_slices'] == [4, 6]"
+run compare "$T/o-window/final.exr" "$T/o-cycle/final.exr" --json
+check "the window's image is the full run's, bit for bit" python3 -c "import json,sys; sys.exit(json.load(open('$T/out.txt'))['max_abs'] != 0)"
+run render --from-report "$T/o-window/report.json" --out "$T/o-window-rerun"
+check "--from-report redoes the window of slices" python3 -c "import json,sys; sys.exit(json.load(open('$T/o-window-rerun/report.json'))['window']['slices'] != [4, 6])"
+expect_bad "--window-slices LAST < FIRST" "$T/o-win1" --window-slices -- render base.toml --level cycle --window-slices 6:4 --out "$T/o-win1"
+expect_bad "--window-slices without a colon" "$T/o-win2" --window-slices -- render base.toml --level cycle --window-slices 4 --out "$T/o-win2"
+expect_bad "--window-slices past the frame's slices" "$T/o-win3" --window-slices 0:15 -- \
+  render base.toml --level cycle --window-slices 4:99 --out "$T/o-win3"
+expect_bad "--window-slices at a golden level" "$T/o-win4" --window-slices golden-fixed -- \
+  render base.toml --level golden-fixed --window-slices 4:6 --out "$T/o-win4"
+expect_bad "--window-slices with --estimate" "$T/o-win5" --window-slices --estimate -- \
+  render base.toml --level cycle --window-slices 4:6 --estimate --out "$T/o-win5"
+expect_bad "--window-slices of a view in parts" "$T/o-win6" --window-slices parts -- \
+  render builtin:demo --set volume.size=32 --level cycle --window-slices 4:6 --out "$T/o-win6"
+
 run table 1 --json
 check "table 1 --json exits 0" test "$rc" -eq 0
 json_checks "$T/out.txt" "table 1 --json: 80 cells {time, location, pipe, value} | len(j['rows']) == 80 and all(set(c) == {'time', 'location', 'pipe', 'value'} for c in j['rows'])

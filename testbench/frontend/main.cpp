@@ -444,6 +444,17 @@ int main(int argc, char** argv) {
                                "the cycle or rtl level\n", rr.waves_file.c_str(), eff_level.c_str());
         }
       }
+      if (rerun && window_slices.empty() && rr.window_first >= 0) {
+        // the report's window of slices, redone at the cycle and rtl levels; --window-slices here takes its place
+        if (eff_level == "cycle" || eff_level == "rtl") {
+          copt.window_first = rr.window_first;
+          copt.window_last = rr.window_last;
+          window_slices = std::to_string(rr.window_first) + ":" + std::to_string(rr.window_last);
+        } else if (!quiet) {
+          std::fprintf(stderr, "ppconv: the report's window of slices (%d:%d) is not redone: this run is at %s, which "
+                               "renders the whole frame\n", rr.window_first, rr.window_last, eff_level.c_str());
+        }
+      }
       if (!fault_name.empty() && eff_level != "cycle" && eff_level != "tlm" && eff_level != "rtl")
         throw ppconv::InputError(fault_name, "--fault",
                                  "faults are injected into the model under test: --level cycle, tlm or rtl");
@@ -477,6 +488,8 @@ int main(int argc, char** argv) {
                       {"window", window ? nlohmann::json::array({copt.waves.first, copt.waves.last}) : nlohmann::json(nullptr)}};
       }
       meta["run"] = ppconv::run_metadata(args, threads, fault_name, waves_meta);
+      meta["run"]["window_slices"] = copt.window_first >= 0 ? nlohmann::json::array({copt.window_first, copt.window_last})
+                                                            : nlohmann::json(nullptr);
       return cmd_render(sc, level, out, meta, threads, quiet, copt);
     }
     if (*vectors) {

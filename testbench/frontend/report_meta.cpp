@@ -176,6 +176,14 @@ ReportRerun load_report(const std::string& path, const std::vector<std::string>&
     if (run.contains("fault") && run["fault"].is_string()) rr.fault = run["fault"].get<std::string>();
     if (run.contains("threads_asked") && run["threads_asked"].is_number_integer())
       rr.threads = run["threads_asked"].get<int>();
+    if (run.contains("window_slices") && !run["window_slices"].is_null()) {
+      const auto& w = run["window_slices"];
+      if (!w.is_array() || w.size() != 2 || !w[0].is_number_unsigned() || !w[1].is_number_unsigned() ||
+          w[1].get<uint64_t>() < w[0].get<uint64_t>() || w[1].get<uint64_t>() > 1000000)
+        throw InputError(path, "run.window_slices", "is not [FIRST, LAST] slices with FIRST <= LAST");
+      rr.window_first = w[0].get<int>();
+      rr.window_last = w[1].get<int>();
+    }
     if (run.contains("waves") && !run["waves"].is_null()) {
       const auto& w = run["waves"];
       const auto bad = [&path](const std::string& what) { return InputError(path, "run.waves", what); };

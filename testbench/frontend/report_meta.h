@@ -45,6 +45,7 @@ struct ReportRerun {
   std::vector<std::string> waves_scopes;
   bool waves_window = false;
   uint64_t waves_first = 0, waves_last = 0;
+  int window_first = -1, window_last = -1;  // run.window_slices: --window-slices FIRST:LAST
 };
 ReportRerun load_report(const std::string& path, const std::vector<std::string>& overrides = {});
 
