@@ -70,9 +70,12 @@ class Recorder : public sc_core::sc_module {
 // One cycle run (a window when first >= 0) in a child: its figures, its events (of the edges
 // lo .. hi only, when given), the hash of its base plane and its VCD waves (when asked).
 json run(const Prepared& p, int first, int last, long lo = -1, long hi = -1, const std::string& waves = "",
-         uint64_t waves_first = 0, uint64_t waves_last = UINT64_MAX, hw::Fault fault = hw::FAULT_NONE) {
+         uint64_t waves_first = 0, uint64_t waves_last = UINT64_MAX, hw::Fault fault = hw::FAULT_NONE,
+         const std::string& core = "cycle") {
   return in_child([&] {
     CycleOptions o;
+    o.core = core;
+    o.lockstep = core == "rtl";
     o.window_first = first;
     o.window_last = last;
     o.fault = fault;
@@ -98,6 +101,7 @@ json run(const Prepared& p, int first, int last, long lo = -1, long hi = -1, con
               {"last_event", rec->events.empty() ? -1 : rec->events.back().first}};
     if (f.window.on)
       j["window"] = {{"simulated_cycles", f.window.simulated_cycles}, {"edge_offset", f.window.edge_offset},
+                     {"lockstep_cycles", r.lockstep_cycles},
                      {"stream", {f.window.stream_first, f.window.stream_last}}, {"core_samples", f.window.samples}};
     return j;
   });
@@ -257,4 +261,19 @@ TEST(Window, AFaultInTheWindowFailsItsCrossCheck) {
     const json w = run(p, 20, 22, 0, 0, "", 0, UINT64_MAX, fault);
     EXPECT_TRUE(w["mismatch"].get<bool>()) << hw::fault_name(fault);
   }
+}
+
+TEST(Window, AtTheRtlLevelInLockStepWithTheCycleCore) {
+  // the verilated core runs the same window program: its outputs equal the SystemC core's every
+  // cycle (lock-step), and the image and the frame's cycles are a full rtl run's (the verilated
+  // configuration's formats: its DDA fraction bits may differ from the scene's)
+  const Prepared p = scene({"view.yaw=200"});
+  const json w = run(p, 30, 33, 0, 0, "", 0, UINT64_MAX, hw::FAULT_NONE, "rtl");
+  const json f = run(p, -1, -1, 0, 0, "", 0, UINT64_MAX, hw::FAULT_NONE, "rtl");
+  ASSERT_FALSE(w["mismatch"].get<bool>()) << w["first_mismatch"];
+  EXPECT_GT(w["window"]["lockstep_cycles"].get<uint64_t>(), 1000u);
+  EXPECT_EQ(w["hash"], f["hash"]);
+  EXPECT_EQ(w["cycles"], f["cycles"]);
+  EXPECT_EQ(w["samples"], f["samples"]);
+  EXPECT_TRUE(run(p, 30, 33, 0, 0, "", 0, UINT64_MAX, hw::FAULT_SKEW, "rtl")["mismatch"].get<bool>());
 }
