@@ -92,6 +92,7 @@ struct Band {
   const SkipMap* skip = nullptr;  // empty-space skipping: bricks around which every sample is transparent
   float term = 1.0f;              // a ray stops at this opacity (1: once saturated, when it adds nothing)
   bool skip_stopped = true;       // nothing is formed for rays that stopped
+  bool alpha0_zero = false;       // (NC == 1) the table's entry 0 is transparent
 
   // Which rays each sum is formed for. A ray that reached `term` takes no further samples, so
   // nothing is computed for it (live). Sums that only samples near a transparent brick need are
@@ -241,6 +242,20 @@ struct Band {
           const long rbase = kbase + long(j) * st_j;
           const uint16_t* row = &vol.data[rbase];
           int i0 = 0, i1 = fz.Ni - 1;  // the row's non-zero voxels
+          if (zero_is_empty && skip) {
+            // from the first to the last of the row's bricks with a non-zero voxel (the map's)
+            const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
+            const uint8_t* occ = &skip->occupied[size_t(long(kobj / BB) * skip->stride[fz.axis_k] +
+                                                        long(j / BB) * skip->stride[fz.axis_j])];
+            const long sb = skip->stride[fz.axis_i];
+            const int nbi = (fz.Ni + BB - 1) / BB;
+            int b0 = 0, b1 = nbi - 1;
+            while (b0 < nbi && !occ[long(b0) * sb]) ++b0;
+            if (b0 == nbi) continue;  // an empty row: a = 0
+            while (!occ[long(b1) * sb]) --b1;
+            i0 = b0 * BB;
+            i1 = std::min(fz.Ni - 1, b1 * BB + BB - 1);
+          }
           if (zero_is_empty) {
             while (i0 < fz.Ni && row[long(i0) * st_i] == 0) ++i0;
             while (i1 >= i0 && row[long(i1) * st_i] == 0) --i1;
@@ -261,9 +276,13 @@ struct Band {
               const int c0 = ct.first[u];
               const float* wu = &ct.w[size_t(u) * M];
               const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
-              for (int l = l0; l < l1; ++l) {
-                const auto& v = vtab[row[long(c0 + l) * st_i]];
-                for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
+              if constexpr (NC == 1) {  // (vtab[s] is float(s))
+                for (int l = l0; l < l1; ++l) sum[0] += wu[l] * float(row[long(c0 + l) * st_i]);
+              } else {
+                for (int l = l0; l < l1; ++l) {
+                  const auto& v = vtab[row[long(c0 + l) * st_i]];
+                  for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
+                }
               }
               arow[u] = sum;
             }
@@ -367,7 +386,7 @@ struct Band {
         }
         if (!zero_is_empty) lo = 0, hi = BW;  // (then every a and b row is full)
         auto* out = &base.px[size_t(w0 + r) * BW];
-        bool stopped = false;  // a ray of the row reached term
+        int stop_lo = BW, stop_hi = -1;  // the rays of the row that reached term
         intersect(act, ex, act2);
         for (const auto& [s0, e0] : act2)
           for (int u = std::max(s0, lo); u < std::min(e0, hi); ++u) {
@@ -375,6 +394,8 @@ struct Band {
             if (o[3] >= term) continue;  // terminated (at 1: saturated, further samples add exactly nothing)
             float ca[3], al;
             if constexpr (NC == 1) {
+              // (a sample at or below 0 looks up entry 0: nothing, when entry 0 is transparent)
+              if (val[u][0] <= 0.0f && alpha0_zero) continue;
               const auto rgba = ctab->lookup(val[u][0]);
               al = rgba[3];
               if (al <= 0) continue;
@@ -388,19 +409,29 @@ struct Band {
             const float t = 1.0f - o[3];
             for (int c = 0; c < 3; ++c) o[c] += t * ca[c];
             o[3] += t * al;
-            stopped |= o[3] >= term;
+            if (o[3] >= term) stop_lo = std::min(stop_lo, u), stop_hi = u;
           }
-        if (stopped && skip_stopped) {  // the row's live rays, without the ones that stopped
+        if (stop_hi >= 0 && skip_stopped) {
+          // the row's live rays, without the ones that stopped (all in [stop_lo, stop_hi]; a live
+          // run outside it is kept whole)
           Runs& lv = live[size_t(r)];
           tmp.clear();
           for (const auto& [s, e] : lv) {
-            int open = -1;
-            for (int u = s; u < e; ++u) {
+            if (e <= stop_lo || s > stop_hi) {
+              tmp.emplace_back(s, e);
+              continue;
+            }
+            int open = s;  // [s, stop_lo) is live
+            for (int u = std::max(s, stop_lo); u < std::min(e, stop_hi + 1); ++u) {
               const bool on = out[u][3] < term;
               if (on && open < 0) open = u;
-              if (!on && open >= 0) tmp.emplace_back(open, u), open = -1;
+              if (!on && open >= 0) {
+                if (open < u) tmp.emplace_back(open, u);
+                open = -1;
+              }
             }
             if (open >= 0) tmp.emplace_back(open, e);
+            else if (stop_hi + 1 < e) tmp.emplace_back(stop_hi + 1, e);
           }
           std::swap(lv, tmp);
         }
@@ -488,7 +519,8 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
   } else {
     std::vector<std::array<float, 1>> vtab(size_t(vol.max_value()) + 1);
     for (int s = 0; s <= vol.max_value(); ++s) vtab[s] = {float(s)};
-    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0, 0, 0, ctab.rgba[0][3] <= 0, skip, term, opts.skip_stopped_rays});
+    run_bands(Band<1>{vol, fz, kernel, vtab, &ctab, aexp, res.baseplane, 0, 0, 0, 0, ctab.rgba[0][3] <= 0, skip, term,
+                      opts.skip_stopped_rays, ctab.rgba[0][3] <= 0});
   }
   return res;
 }

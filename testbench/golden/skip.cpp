@@ -131,6 +131,8 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
     std::swap(lo, tlo);
     std::swap(hi, thi);
   }
+  s.occupied.resize(mm.mx.size());
+  for (size_t b = 0; b < mm.mx.size(); ++b) s.occupied[b] = mm.mx[b] > 0;
   s.transparent.assign(lo.size(), 0);
   for (int bz = 0; bz < nb[2]; ++bz)
     for (int by = 0; by < nb[1]; ++by)

@@ -34,6 +34,7 @@ struct SkipMap {
   std::array<long, 3> stride{0, 0, 0};  // brick index strides per object axis
   int reach = 0;                        // voxels: 3M + 1 (taps, clamping and the k-pass's drift)
   std::vector<uint8_t> transparent;
+  std::vector<uint8_t> occupied;  // per brick: 1 when one of its voxels is not 0 (rows' extents)
   uint64_t transparent_bricks = 0;
   double overshoot = 0;  // the kernel's: the sum of its negative 3D weights' magnitudes
 

@@ -44,13 +44,4 @@ ClassTable ClassTable::build(const TransferFunction& tf, int max_value) {
   return t;
 }
 
-std::array<float, 4> ClassTable::lookup(float s) const {
-  s = std::clamp(s, 0.0f, float(max_value));
-  const int i = static_cast<int>(s);
-  const float f = s - i;
-  const auto& a = rgba[i];
-  const auto& b = rgba[i + 1];
-  return {a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f, a[3] + (b[3] - a[3]) * f};
-}
-
 }  // namespace ppconv

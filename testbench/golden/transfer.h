@@ -1,5 +1,6 @@
 // ppconv — the transfer function: piecewise-linear opacity and colour over the scalar range.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -21,8 +22,15 @@ struct ClassTable {
   int max_value = 255;
   std::vector<std::array<float, 4>> rgba;
   static ClassTable build(const TransferFunction& tf, int max_value);
-  // Scalar s is clamped to [0, max_value] first.
-  std::array<float, 4> lookup(float s) const;
+  // Scalar s is clamped to [0, max_value] first. (Inline: golden-float calls it per sample.)
+  std::array<float, 4> lookup(float s) const {
+    s = std::clamp(s, 0.0f, float(max_value));
+    const int i = static_cast<int>(s);
+    const float f = s - i;
+    const auto& a = rgba[size_t(i)];
+    const auto& b = rgba[size_t(i) + 1];
+    return {a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f, a[3] + (b[3] - a[3]) * f};
+  }
 };
 
 }  // namespace ppconv
