@@ -245,14 +245,9 @@ struct Band {
           if (zero_is_empty && skip) {
             // from the first to the last of the row's bricks with a non-zero voxel (the map's)
             const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
-            const uint8_t* occ = &skip->occupied[size_t(long(kobj / BB) * skip->stride[fz.axis_k] +
-                                                        long(j / BB) * skip->stride[fz.axis_j])];
-            const long sb = skip->stride[fz.axis_i];
-            const int nbi = (fz.Ni + BB - 1) / BB;
-            int b0 = 0, b1 = nbi - 1;
-            while (b0 < nbi && !occ[long(b0) * sb]) ++b0;
-            if (b0 == nbi) continue;  // an empty row: a = 0
-            while (!occ[long(b1) * sb]) --b1;
+            const size_t brow = size_t(long(kobj / BB) * skip->stride[fz.axis_k] + long(j / BB) * skip->stride[fz.axis_j]);
+            const int b0 = skip->occupied_first[size_t(fz.axis_i)][brow], b1 = skip->occupied_last[size_t(fz.axis_i)][brow];
+            if (b0 > b1) continue;  // an empty row: a = 0
             i0 = b0 * BB;
             i1 = std::min(fz.Ni - 1, b1 * BB + BB - 1);
           }
@@ -277,7 +272,14 @@ struct Band {
               const float* wu = &ct.w[size_t(u) * M];
               const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
               if constexpr (NC == 1) {  // (vtab[s] is float(s))
-                for (int l = l0; l < l1; ++l) sum[0] += wu[l] * float(row[long(c0 + l) * st_i]);
+                const uint16_t* v = row + long(c0) * st_i;
+                if (M == 2 && l0 == 0 && l1 == 2) {  // (the same sum, in the same order, unrolled)
+                  sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]);
+                } else if (M == 3 && l0 == 0 && l1 == 3) {
+                  sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]) + wu[2] * float(v[2 * st_i]);
+                } else {
+                  for (int l = l0; l < l1; ++l) sum[0] += wu[l] * float(v[long(l) * st_i]);
+                }
               } else {
                 for (int l = l0; l < l1; ++l) {
                   const auto& v = vtab[row[long(c0 + l) * st_i]];

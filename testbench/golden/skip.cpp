@@ -131,8 +131,22 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
     std::swap(lo, tlo);
     std::swap(hi, thi);
   }
-  s.occupied.resize(mm.mx.size());
-  for (size_t b = 0; b < mm.mx.size(); ++b) s.occupied[b] = mm.mx[b] > 0;
+  for (int a = 0; a < 3; ++a) {
+    auto& f = s.occupied_first[size_t(a)];
+    auto& l = s.occupied_last[size_t(a)];
+    f.assign(mm.mx.size(), int16_t(nb[a]));
+    l.assign(mm.mx.size(), int16_t(-1));
+    for (int bz = 0; bz < (a == 2 ? 1 : nb[2]); ++bz)
+      for (int by = 0; by < (a == 1 ? 1 : nb[1]); ++by)
+        for (int bx = 0; bx < (a == 0 ? 1 : nb[0]); ++bx) {
+          const long row = bx + s.stride[1] * by + s.stride[2] * bz;
+          for (int c = 0; c < nb[a]; ++c)
+            if (mm.mx[size_t(row + c * s.stride[a])] > 0) {
+              if (f[size_t(row)] == nb[a]) f[size_t(row)] = int16_t(c);
+              l[size_t(row)] = int16_t(c);
+            }
+        }
+  }
   s.transparent.assign(lo.size(), 0);
   for (int bz = 0; bz < nb[2]; ++bz)
     for (int by = 0; by < nb[1]; ++by)

@@ -34,7 +34,10 @@ struct SkipMap {
   std::array<long, 3> stride{0, 0, 0};  // brick index strides per object axis
   int reach = 0;                        // voxels: 3M + 1 (taps, clamping and the k-pass's drift)
   std::vector<uint8_t> transparent;
-  std::vector<uint8_t> occupied;  // per brick: 1 when one of its voxels is not 0 (rows' extents)
+  // Per brick row along axis a (indexed by the brick index of its first brick, coordinate 0 along
+  // a): its first and last brick with a voxel that is not 0 (first > last: none), the non-zero
+  // extent of the voxel rows it holds.
+  std::array<std::vector<int16_t>, 3> occupied_first, occupied_last;
   uint64_t transparent_bricks = 0;
   double overshoot = 0;  // the kernel's: the sum of its negative 3D weights' magnitudes
 
