@@ -5,6 +5,9 @@
 #include <thread>
 #include <tuple>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "golden/shearwarp.h"
 #include "golden/skip.h"
@@ -389,11 +392,38 @@ struct Band {
         if (!zero_is_empty) lo = 0, hi = BW;  // (then every a and b row is full)
         auto* out = &base.px[size_t(w0 + r) * BW];
         int stop_lo = BW, stop_hi = -1;  // the rays of the row that reached term
+        [[maybe_unused]] const bool no_correction = alpha_exp == 1.0f;
+        [[maybe_unused]] const float vmax_f = NC == 1 ? float(ctab->max_value) : 0.0f;
         intersect(act, ex, act2);
         for (const auto& [s0, e0] : act2)
           for (int u = std::max(s0, lo); u < std::min(e0, hi); ++u) {
             auto& o = out[u];
             if (o[3] >= term) continue;  // terminated (at 1: saturated, further samples add exactly nothing)
+#if defined(__SSE2__)
+            if constexpr (NC == 1) {
+              if (no_correction) {
+                // The same operations as below, lane by lane in one SSE register (r, g, b, alpha):
+                // the table's interpolation a + (b - a) f, the premultiplication (alpha times 1 in
+                // the alpha lane) and o += (1 - o_alpha) c.
+                const float sv = val[u][0];
+                if (sv <= 0.0f && alpha0_zero) continue;
+                const float sc = std::clamp(sv, 0.0f, vmax_f);
+                const int e = static_cast<int>(sc);
+                const float f = sc - e;
+                const __m128 lo4 = _mm_loadu_ps(ctab->rgba[size_t(e)].data());
+                const __m128 hi4 = _mm_loadu_ps(ctab->rgba[size_t(e) + 1].data());
+                const __m128 c4 = _mm_add_ps(lo4, _mm_mul_ps(_mm_sub_ps(hi4, lo4), _mm_set1_ps(f)));
+                const float al = _mm_cvtss_f32(_mm_shuffle_ps(c4, c4, 0xFF));
+                if (al <= 0) continue;
+                const __m128 ca4 = _mm_mul_ps(c4, _mm_set_ps(1.0f, al, al, al));
+                const float t = 1.0f - o[3];
+                const __m128 o4 = _mm_add_ps(_mm_loadu_ps(o.data()), _mm_mul_ps(_mm_set1_ps(t), ca4));
+                _mm_storeu_ps(o.data(), o4);
+                if (o[3] >= term) stop_lo = std::min(stop_lo, u), stop_hi = u;
+                continue;
+              }
+            }
+#endif
             float ca[3], al;
             if constexpr (NC == 1) {
               // (a sample at or below 0 looks up entry 0: nothing, when entry 0 is transparent)
