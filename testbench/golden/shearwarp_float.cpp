@@ -1,5 +1,6 @@
 // golden-float: the exact (float) shear-warp reference with separable M-tap resampling.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <system_error>
 #include <thread>
@@ -228,98 +229,101 @@ struct Band {
           }
         auto& br = brange[slot];
         std::fill(br.begin(), br.end(), std::pair<int, int>{0, 0});
-        if (jhi < jlo || cu0 >= cu1) continue;
-        users.resize(size_t(jhi - jlo + 1));
-        for (auto& us : users) us.clear();
-        for (int r = 0; r < BH; ++r)
-          if (rneed[r])
-            for (int m = 0; m < M; ++m) {
-              const int j = rt.first[r] + m;
-              if (j >= jlo && j <= jhi) users[size_t(j - jlo)].push_back(r);
-            }
-        // i-pass: a[j][u], only where a tap of the ray may be non-zero and a b row needs it
-        a.resize(size_t(jhi - jlo + 1) * BW);
-        arange.assign(size_t(jhi - jlo + 1), {0, 0});
-        const long kbase = k_origin + long(kp) * st_k;
-        for (int j = jlo; j <= jhi; ++j) {
-          const long rbase = kbase + long(j) * st_j;
-          const uint16_t* row = &vol.data[rbase];
-          int i0 = 0, i1 = fz.Ni - 1;  // the row's non-zero voxels
-          if (zero_is_empty && skip) {
-            // from the first to the last of the row's bricks with a non-zero voxel (the map's)
-            const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
-            const size_t brow = size_t(long(kobj / BB) * skip->stride[fz.axis_k] + long(j / BB) * skip->stride[fz.axis_j]);
-            const int b0 = skip->occupied_first[size_t(fz.axis_i)][brow], b1 = skip->occupied_last[size_t(fz.axis_i)][brow];
-            if (b0 > b1) continue;  // an empty row: a = 0
-            i0 = b0 * BB;
-            i1 = std::min(fz.Ni - 1, b1 * BB + BB - 1);
-          }
-          if (zero_is_empty) {
-            while (i0 < fz.Ni && row[long(i0) * st_i] == 0) ++i0;
-            while (i1 >= i0 && row[long(i1) * st_i] == 0) --i1;
-            if (i1 < i0) continue;  // an empty row: a = 0
-          }
-          // rays whose taps [first, first + M - 1] meet [i0, i1]
-          const int u0 = int(std::lower_bound(ct.first.begin() + cu0, ct.first.begin() + cu1, i0 - M + 1) - ct.first.begin());
-          const int u1 = int(std::upper_bound(ct.first.begin() + u0, ct.first.begin() + cu1, i1) - ct.first.begin());
-          arange[j - jlo] = {u0, u1};
-          lists.clear();
-          for (int r : users[size_t(j - jlo)]) lists.push_back(&nd[r]);
-          union_clipped(lists, u0, u1, runs);
-          Px* arow = &a[size_t(j - jlo) * BW];
-          for (const auto& [s, e] : runs) {
-            sums += uint64_t(e - s);
-            for (int u = s; u < e; ++u) {
-              Px sum{};
-              const int c0 = ct.first[u];
-              const float* wu = &ct.w[size_t(u) * M];
-              const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
-              if constexpr (NC == 1) {  // (vtab[s] is float(s))
-                const uint16_t* v = row + long(c0) * st_i;
-                if (M == 2 && l0 == 0 && l1 == 2) {  // (the same sum, in the same order, unrolled)
-                  sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]);
-                } else if (M == 3 && l0 == 0 && l1 == 3) {
-                  sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]) + wu[2] * float(v[2 * st_i]);
-                } else {
-                  for (int l = l0; l < l1; ++l) sum[0] += wu[l] * float(v[long(l) * st_i]);
-                }
-              } else {
-                for (int l = l0; l < l1; ++l) {
-                  const auto& v = vtab[row[long(c0 + l) * st_i]];
-                  for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
-                }
+        // (a band none of whose rows needs the slice forms no sums of it; the slice k = kp - ahead
+        // below is composited all the same: its samples read the other slices' sums)
+        if (jhi >= jlo && cu0 < cu1) {
+          users.resize(size_t(jhi - jlo + 1));
+          for (auto& us : users) us.clear();
+          for (int r = 0; r < BH; ++r)
+            if (rneed[r])
+              for (int m = 0; m < M; ++m) {
+                const int j = rt.first[r] + m;
+                if (j >= jlo && j <= jhi) users[size_t(j - jlo)].push_back(r);
               }
-              arow[u] = sum;
+          // i-pass: a[j][u], only where a tap of the ray may be non-zero and a b row needs it
+          a.resize(size_t(jhi - jlo + 1) * BW);
+          arange.assign(size_t(jhi - jlo + 1), {0, 0});
+          const long kbase = k_origin + long(kp) * st_k;
+          for (int j = jlo; j <= jhi; ++j) {
+            const long rbase = kbase + long(j) * st_j;
+            const uint16_t* row = &vol.data[rbase];
+            int i0 = 0, i1 = fz.Ni - 1;  // the row's non-zero voxels
+            if (zero_is_empty && skip) {
+              // from the first to the last of the row's bricks with a non-zero voxel (the map's)
+              const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
+              const size_t brow = size_t(long(kobj / BB) * skip->stride[fz.axis_k] + long(j / BB) * skip->stride[fz.axis_j]);
+              const int b0 = skip->occupied_first[size_t(fz.axis_i)][brow], b1 = skip->occupied_last[size_t(fz.axis_i)][brow];
+              if (b0 > b1) continue;  // an empty row: a = 0
+              i0 = b0 * BB;
+              i1 = std::min(fz.Ni - 1, b1 * BB + BB - 1);
+            }
+            if (zero_is_empty) {
+              while (i0 < fz.Ni && row[long(i0) * st_i] == 0) ++i0;
+              while (i1 >= i0 && row[long(i1) * st_i] == 0) --i1;
+              if (i1 < i0) continue;  // an empty row: a = 0
+            }
+            // rays whose taps [first, first + M - 1] meet [i0, i1]
+            const int u0 = int(std::lower_bound(ct.first.begin() + cu0, ct.first.begin() + cu1, i0 - M + 1) - ct.first.begin());
+            const int u1 = int(std::upper_bound(ct.first.begin() + u0, ct.first.begin() + cu1, i1) - ct.first.begin());
+            arange[j - jlo] = {u0, u1};
+            lists.clear();
+            for (int r : users[size_t(j - jlo)]) lists.push_back(&nd[r]);
+            union_clipped(lists, u0, u1, runs);
+            Px* arow = &a[size_t(j - jlo) * BW];
+            for (const auto& [s, e] : runs) {
+              sums += uint64_t(e - s);
+              for (int u = s; u < e; ++u) {
+                Px sum{};
+                const int c0 = ct.first[u];
+                const float* wu = &ct.w[size_t(u) * M];
+                const int l0 = std::max(0, -c0), l1 = std::min(M, fz.Ni - c0);
+                if constexpr (NC == 1) {  // (vtab[s] is float(s))
+                  const uint16_t* v = row + long(c0) * st_i;
+                  if (M == 2 && l0 == 0 && l1 == 2) {  // (the same sum, in the same order, unrolled)
+                    sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]);
+                  } else if (M == 3 && l0 == 0 && l1 == 3) {
+                    sum[0] = wu[0] * float(v[0]) + wu[1] * float(v[st_i]) + wu[2] * float(v[2 * st_i]);
+                  } else {
+                    for (int l = l0; l < l1; ++l) sum[0] += wu[l] * float(v[long(l) * st_i]);
+                  }
+                } else {
+                  for (int l = l0; l < l1; ++l) {
+                    const auto& v = vtab[row[long(c0 + l) * st_i]];
+                    for (int c = 0; c < NC; ++c) sum[c] += wu[l] * v[c];
+                  }
+                }
+                arow[u] = sum;
+              }
             }
           }
-        }
-        // j-pass: b[w][u]
-        auto& b = ring[slot];
-        for (int r = 0; r < BH; ++r) {
-          if (!rneed[r]) continue;
-          int lo = BW, hi = 0;
-          for (int m = 0; m < M; ++m) {
-            const int j = rt.first[r] + m;
-            if (j < jlo || j > jhi) continue;
-            const auto [alo, ahi] = arange[j - jlo];
-            if (alo < ahi) lo = std::min(lo, alo), hi = std::max(hi, ahi);
-          }
-          if (lo >= hi) continue;
-          br[r] = {lo, hi};
-          const float* wr = &rt.w[size_t(r) * M];
-          Px* brow = &b[size_t(r) * BW];
-          for (const auto& [s0, e0] : nd[r]) {
-            const int s = std::max(s0, lo), e = std::min(e0, hi);
-            if (s >= e) continue;
-            std::fill(brow + s, brow + e, Px{});
+          // j-pass: b[w][u]
+          auto& b = ring[slot];
+          for (int r = 0; r < BH; ++r) {
+            if (!rneed[r]) continue;
+            int lo = BW, hi = 0;
             for (int m = 0; m < M; ++m) {
               const int j = rt.first[r] + m;
-              if (j < jlo || j > jhi || wr[m] == 0.f) continue;
+              if (j < jlo || j > jhi) continue;
               const auto [alo, ahi] = arange[j - jlo];
-              const Px* arow = &a[size_t(j - jlo) * BW];
-              const float wm = wr[m];
-              for (int u = std::max(s, alo); u < std::min(e, ahi); ++u)
-                for (int c = 0; c < NC; ++c) brow[u][c] += wm * arow[u][c];
+              if (alo < ahi) lo = std::min(lo, alo), hi = std::max(hi, ahi);
+            }
+            if (lo >= hi) continue;
+            br[r] = {lo, hi};
+            const float* wr = &rt.w[size_t(r) * M];
+            Px* brow = &b[size_t(r) * BW];
+            for (const auto& [s0, e0] : nd[r]) {
+              const int s = std::max(s0, lo), e = std::min(e0, hi);
+              if (s >= e) continue;
+              std::fill(brow + s, brow + e, Px{});
+              for (int m = 0; m < M; ++m) {
+                const int j = rt.first[r] + m;
+                if (j < jlo || j > jhi || wr[m] == 0.f) continue;
+                const auto [alo, ahi] = arange[j - jlo];
+                const Px* arow = &a[size_t(j - jlo) * BW];
+                const float wm = wr[m];
+                for (int u = std::max(s, alo); u < std::min(e, ahi); ++u)
+                  for (int c = 0; c < NC; ++c) brow[u][c] += wm * arow[u][c];
+              }
             }
           }
         }
@@ -419,7 +423,9 @@ struct Band {
                 const float t = 1.0f - o[3];
                 const __m128 o4 = _mm_add_ps(_mm_loadu_ps(o.data()), _mm_mul_ps(_mm_set1_ps(t), ca4));
                 _mm_storeu_ps(o.data(), o4);
-                if (o[3] >= term) stop_lo = std::min(stop_lo, u), stop_hi = u;
+                // (the new alpha from the register: a load of one lane of the store just made
+                // would wait for it)
+                if (_mm_cvtss_f32(_mm_shuffle_ps(o4, o4, 0xFF)) >= term) stop_lo = std::min(stop_lo, u), stop_hi = u;
                 continue;
               }
             }
@@ -511,23 +517,28 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
 
   auto run_bands = [&](auto proto) {
     using B = decltype(proto);
+    // More bands than threads, taken in turn: a core that is slower (another load on it) takes
+    // fewer of them. A band's rows are the same whoever renders them, so the image is too.
+    const int nbands = threads == 1 ? 1 : std::min(fz.base_h / 8 + 1, 4 * threads);
     std::vector<B> bands;
-    for (int t = 0; t < threads; ++t) {
-      const int w0 = int(long(fz.base_h) * t / threads), w1 = int(long(fz.base_h) * (t + 1) / threads);
+    for (int t = 0; t < nbands; ++t) {
+      const int w0 = int(long(fz.base_h) * t / nbands), w1 = int(long(fz.base_h) * (t + 1) / nbands);
       bands.push_back(proto);
       bands.back().w0 = w0;
       bands.back().w1 = w1;
     }
-    WorkPhase phase("golden-float", "slices", uint64_t(fz.Nk), uint64_t(threads));  // each band counts every slice
+    WorkPhase phase("golden-float", "slices", uint64_t(fz.Nk), uint64_t(nbands));  // each band counts every slice
+    std::atomic<int> next{0};
+    const auto worker = [&] {
+      for (int b; (b = next.fetch_add(1)) < nbands;) bands[size_t(b)].run();
+    };
     std::vector<std::thread> pool;
-    int started = 1;
     try {
-      for (int t = 1; t < threads; ++t, ++started) pool.emplace_back([&, t] { bands[t].run(); });
+      for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     } catch (const std::system_error&) {
-      // the system refused a thread: this one renders the bands no thread took
+      // the system refused a thread: the others take its bands
     }
-    for (int t = started; t < threads; ++t) bands[t].run();
-    bands[0].run();
+    worker();
     for (auto& th : pool) th.join();
     for (auto& b : bands) res.samples += b.samples, res.sums += b.sums;
   };

@@ -110,6 +110,24 @@ TEST(ShearWarp, ThreadsDoNotChangeTheImage) {
   const Image a = render_float(p, 1), b = render_float(p, 2), c = render_float(p, 5);
   EXPECT_EQ(compare_images(a, b).max_abs, 0.0);
   EXPECT_EQ(compare_images(a, c).max_abs, 0.0);
+  // and with kernels along k (the k-pass combines several slices' sums) on opaque data, where rays
+  // stop: Fig. 11(c)'s box, an aa- kernel, parallel and perspective; the image is rendered in bands
+  // of rows, as many as 4 per thread
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"volume.size=32"}, {"volume.size=32", "kernel.name=aa-tent"},
+        {"volume.size=32", "view.projection=parallel"}, {"volume.size=48", "view.yaw=200"}}) {
+    const Prepared q = prepare(load_scene("builtin:fig11c", sets));
+    const Image one = shearwarp_float(q.volume, q.fz, q.cfg.kernel, q.transfer, q.render, 1).baseplane;
+    for (int t : {2, 3, 4, 8}) {
+      const Image many = shearwarp_float(q.volume, q.fz, q.cfg.kernel, q.transfer, q.render, t).baseplane;
+      size_t first = one.px.size();
+      for (size_t x = 0; x < one.px.size() && first == one.px.size(); ++x)
+        if (one.px[x] != many.px[x]) first = x;
+      EXPECT_EQ(first, one.px.size()) << sets.back() << ", " << t << " threads: first differing pixel ("
+                                      << first % size_t(one.width) << "," << first / size_t(one.width) << ") of "
+                                      << one.width << "x" << one.height;
+    }
+  }
 }
 
 TEST(ShearWarp, NearTransparentDataOver1024SlicesMatchesTheClosedForm) {
