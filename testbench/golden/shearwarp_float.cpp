@@ -79,6 +79,15 @@ void intersect(const Runs& a, const Runs& b, Runs& out) {
   }
 }
 
+// The taps of the base plane's columns on slice kp (those of a slice before a part's first: at
+// the ray's position on the first slice, and no sample of its own).
+void column_taps(const Factorization& fz, const Kernel& kr, int kp, AxisTaps& ct) {
+  const bool before = kp < fz.k_first;
+  const int ka = before ? fz.k_first : kp;
+  ct.build(fz.base_w, 0, fz.A(ka), fz.Bi(ka), fz.Ni, -fz.slots_below, fz.slots_above, kr, 1.0 / fz.sigma(ka));
+  if (before) std::fill(ct.exists.begin(), ct.exists.end(), 0);
+}
+
 template <int NC>
 struct Band {
   const Volume& vol;
@@ -97,6 +106,7 @@ struct Band {
   float term = 1.0f;              // a ray stops at this opacity (1: once saturated, when it adds nothing)
   bool skip_stopped = true;       // nothing is formed for rays that stopped
   bool alpha0_zero = false;       // (NC == 1) the table's entry 0 is transparent
+  const std::vector<AxisTaps>* shared_cols = nullptr;  // per slice: the columns' taps (or built here)
 
   // Which rays each sum is formed for. A ray that reached `term` takes no further samples, so
   // nothing is computed for it (live). Sums that only samples near a transparent brick need are
@@ -153,14 +163,12 @@ struct Band {
         const bool before = kp < fz.k_first;
         const int ka = before ? fz.k_first : kp;
         const double A = fz.A(ka), inv_s = 1.0 / fz.sigma(ka);
-        AxisTaps& ct = cols[slot];
+        // the columns' taps: every band's the same (shared_cols: built once for the frame)
+        if (!shared_cols) column_taps(fz, kr, kp, cols[slot]);
+        const AxisTaps& ct = shared_cols ? (*shared_cols)[size_t(kp)] : cols[slot];
         AxisTaps& rt = rows[slot];
-        ct.build(BW, 0, A, fz.Bi(ka), fz.Ni, -fz.slots_below, fz.slots_above, kr, inv_s);
         rt.build(BH, w0, A, fz.Bj(ka), fz.Nj, -fz.slots_below, fz.slots_above, kr, inv_s);
-        if (before) {
-          std::fill(ct.exists.begin(), ct.exists.end(), 0);
-          std::fill(rt.exists.begin(), rt.exists.end(), 0);
-        }
+        if (before) std::fill(rt.exists.begin(), rt.exists.end(), 0);
         {
           int e0 = 0, e1 = BW, t0 = 0, t1 = BW;
           while (e0 < BW && !ct.exists[e0]) ++e0;
@@ -526,6 +534,25 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       bands.push_back(proto);
       bands.back().w0 = w0;
       bands.back().w1 = w1;
+    }
+    // The columns' taps of every slice, once for all the bands (in turn by the threads), when
+    // they take at most 64 MB; otherwise each band builds its own.
+    std::vector<AxisTaps> cols;
+    const double col_bytes = double(fz.Nk) * fz.base_w * (sizeof(int) + 2 + sizeof(float) * kernel.M);
+    if (nbands > 1 && col_bytes <= 64e6) {
+      cols.resize(size_t(fz.Nk));
+      std::atomic<int> next_slice{0};
+      const auto build = [&] {
+        for (int k; (k = next_slice.fetch_add(1)) < fz.Nk;) column_taps(fz, kernel, k, cols[size_t(k)]);
+      };
+      std::vector<std::thread> helpers;
+      try {
+        for (int t = 1; t < threads; ++t) helpers.emplace_back(build);
+      } catch (const std::system_error&) {
+      }
+      build();
+      for (auto& th : helpers) th.join();
+      for (auto& b : bands) b.shared_cols = &cols;
     }
     WorkPhase phase("golden-float", "slices", uint64_t(fz.Nk), uint64_t(nbands));  // each band counts every slice
     std::atomic<int> next{0};
