@@ -257,15 +257,12 @@ struct Band {
             const uint16_t* row = &vol.data[rbase];
             int i0 = 0, i1 = fz.Ni - 1;  // the row's non-zero voxels
             if (zero_is_empty && skip) {
-              // from the first to the last of the row's bricks with a non-zero voxel (the map's)
-              const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
-              const size_t brow = size_t(long(kobj / BB) * skip->stride[fz.axis_k] + long(j / BB) * skip->stride[fz.axis_j]);
-              const int b0 = skip->occupied_first[size_t(fz.axis_i)][brow], b1 = skip->occupied_last[size_t(fz.axis_i)][brow];
-              if (b0 > b1) continue;  // an empty row: a = 0
-              i0 = b0 * BB;
-              i1 = std::min(fz.Ni - 1, b1 * BB + BB - 1);
-            }
-            if (zero_is_empty) {
+              // the row's non-zero extent (the map's)
+              const size_t idx = skip->row_of(fz.axis_i, fz.axis_j, j, fz.mirror_k ? fz.Nk - 1 - kp : kp);
+              i0 = skip->row_first[size_t(fz.axis_i)][idx];
+              i1 = skip->row_last[size_t(fz.axis_i)][idx];
+              if (i1 < i0) continue;  // an empty row: a = 0
+            } else if (zero_is_empty) {
               while (i0 < fz.Ni && row[long(i0) * st_i] == 0) ++i0;
               while (i1 >= i0 && row[long(i1) * st_i] == 0) --i1;
               if (i1 < i0) continue;  // an empty row: a = 0

@@ -131,21 +131,32 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
     std::swap(lo, tlo);
     std::swap(hi, thi);
   }
+  // Each voxel row's non-zero extent: from its first and last brick with a non-zero voxel (the
+  // bricks' maxima), then voxel by voxel inside those two bricks.
+  s.dims = vol.dims;
   for (int a = 0; a < 3; ++a) {
-    auto& f = s.occupied_first[size_t(a)];
-    auto& l = s.occupied_last[size_t(a)];
-    f.assign(mm.mx.size(), int16_t(nb[a]));
-    l.assign(mm.mx.size(), int16_t(-1));
-    for (int bz = 0; bz < (a == 2 ? 1 : nb[2]); ++bz)
-      for (int by = 0; by < (a == 1 ? 1 : nb[1]); ++by)
-        for (int bx = 0; bx < (a == 0 ? 1 : nb[0]); ++bx) {
-          const long row = bx + s.stride[1] * by + s.stride[2] * bz;
-          for (int c = 0; c < nb[a]; ++c)
-            if (mm.mx[size_t(row + c * s.stride[a])] > 0) {
-              if (f[size_t(row)] == nb[a]) f[size_t(row)] = int16_t(c);
-              l[size_t(row)] = int16_t(c);
-            }
-        }
+    const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;  // the other axes, b < c
+    const long st[3] = {1, long(vol.dims[0]), long(vol.dims[0]) * vol.dims[1]};
+    auto& first = s.row_first[size_t(a)];
+    auto& last = s.row_last[size_t(a)];
+    first.assign(size_t(vol.dims[size_t(b)]) * size_t(vol.dims[size_t(c)]), int16_t(1));
+    last.assign(first.size(), int16_t(0));
+    const int n = vol.dims[size_t(a)];
+    for (int cc = 0; cc < vol.dims[size_t(c)]; ++cc)
+      for (int cb = 0; cb < vol.dims[size_t(b)]; ++cb) {
+        const long brow = s.stride[size_t(b)] * (cb / B) + s.stride[size_t(c)] * (cc / B);
+        int b0 = 0, b1 = nb[a] - 1;
+        while (b0 < nb[a] && mm.mx[size_t(brow + b0 * s.stride[size_t(a)])] == 0) ++b0;
+        if (b0 == nb[a]) continue;  // an empty row
+        while (mm.mx[size_t(brow + b1 * s.stride[size_t(a)])] == 0) --b1;
+        const uint16_t* row = &vol.data[size_t(st[b] * cb + st[c] * cc)];
+        int i0 = b0 * B, i1 = std::min(n - 1, b1 * B + B - 1);
+        while (i0 <= i1 && row[st[a] * i0] == 0) ++i0;
+        while (i1 >= i0 && row[st[a] * i1] == 0) --i1;
+        if (i0 > i1) continue;
+        first[size_t(cb) + size_t(vol.dims[size_t(b)]) * size_t(cc)] = int16_t(i0);
+        last[size_t(cb) + size_t(vol.dims[size_t(b)]) * size_t(cc)] = int16_t(i1);
+      }
   }
   s.transparent.assign(lo.size(), 0);
   for (int bz = 0; bz < nb[2]; ++bz)

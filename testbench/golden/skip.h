@@ -34,10 +34,15 @@ struct SkipMap {
   std::array<long, 3> stride{0, 0, 0};  // brick index strides per object axis
   int reach = 0;                        // voxels: 3M + 1 (taps, clamping and the k-pass's drift)
   std::vector<uint8_t> transparent;
-  // Per brick row along axis a (indexed by the brick index of its first brick, coordinate 0 along
-  // a): its first and last brick with a voxel that is not 0 (first > last: none), the non-zero
-  // extent of the voxel rows it holds.
-  std::array<std::vector<int16_t>, 3> occupied_first, occupied_last;
+  // Per voxel row along axis a: its first and last voxel that is not 0 (first > last: none). The
+  // row of the other two coordinates (b, c), b < c the other axes, is at b + dims[b] c.
+  std::array<std::vector<int16_t>, 3> row_first, row_last;
+  std::array<int, 3> dims{0, 0, 0};
+  size_t row_of(int a, int coord_j_axis, int j, int k) const {  // (j along coord_j_axis, k the third axis)
+    const int third = 3 - a - coord_j_axis;
+    return coord_j_axis < third ? size_t(j) + size_t(dims[size_t(coord_j_axis)]) * size_t(k)
+                                : size_t(k) + size_t(dims[size_t(third)]) * size_t(j);
+  }
   uint64_t transparent_bricks = 0;
   double overshoot = 0;  // the kernel's: the sum of its negative 3D weights' magnitudes
 
