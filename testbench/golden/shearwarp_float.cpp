@@ -79,13 +79,50 @@ void intersect(const Runs& a, const Runs& b, Runs& out) {
   }
 }
 
-// The taps of the base plane's columns on slice kp (those of a slice before a part's first: at
-// the ray's position on the first slice, and no sample of its own).
-void column_taps(const Factorization& fz, const Kernel& kr, int kp, AxisTaps& ct) {
+// What the base plane's columns need of slice kp, the same for every band of rows: their taps
+// (those of a slice before a part's first: at the ray's position on the first slice, and no sample
+// of its own), the run of the rays whose slot is served and of those with a tap in the volume, the
+// run of the rays that need the slice (served: one-hot kernels; a tap in the volume: the others),
+// and, with a skip map, those rays by the brick their first tap is in.
+struct Seg {
+  int u0, u1;
+  long brick;
+};
+struct ColumnSlice {
+  AxisTaps taps;
+  std::pair<int, int> erun{0, 0}, trun{0, 0};
+  int cu0 = 0, cu1 = 0;
+  std::vector<Seg> segs;
+};
+void column_slice(const Factorization& fz, const Kernel& kr, int kp, bool one_hot, const SkipMap* skip,
+                  ColumnSlice& cs) {
+  constexpr int BB = MinMaxBricks::B;
   const bool before = kp < fz.k_first;
-  const int ka = before ? fz.k_first : kp;
-  ct.build(fz.base_w, 0, fz.A(ka), fz.Bi(ka), fz.Ni, -fz.slots_below, fz.slots_above, kr, 1.0 / fz.sigma(ka));
+  const int ka = before ? fz.k_first : kp, BW = fz.base_w;
+  AxisTaps& ct = cs.taps;
+  ct.build(BW, 0, fz.A(ka), fz.Bi(ka), fz.Ni, -fz.slots_below, fz.slots_above, kr, 1.0 / fz.sigma(ka));
   if (before) std::fill(ct.exists.begin(), ct.exists.end(), 0);
+  int e0 = 0, e1 = BW, t0 = 0, t1 = BW;
+  while (e0 < BW && !ct.exists[e0]) ++e0;
+  while (e1 > e0 && !ct.exists[e1 - 1]) --e1;
+  while (t0 < BW && !ct.touches[t0]) ++t0;
+  while (t1 > t0 && !ct.touches[t1 - 1]) --t1;
+  cs.erun = {e0, e1};
+  cs.trun = {t0, t1};
+  // cneed is a run [cu0, cu1) since first[] ascends
+  const std::vector<uint8_t>& cneed = one_hot ? ct.exists : ct.touches;
+  int cu0 = 0, cu1 = BW;
+  while (cu0 < BW && !cneed[cu0]) ++cu0;
+  while (cu1 > cu0 && !cneed[cu1 - 1]) --cu1;
+  cs.cu0 = cu0;
+  cs.cu1 = cu1;
+  cs.segs.clear();
+  if (skip)
+    for (int u = cu0; u < cu1; ++u) {
+      const long bi = long(std::clamp(ct.first[u], 0, fz.Ni - 1) / BB) * skip->stride[fz.axis_i];
+      if (cs.segs.empty() || cs.segs.back().brick != bi) cs.segs.push_back({u, u + 1, bi});
+      else cs.segs.back().u1 = u + 1;
+    }
 }
 
 template <int NC>
@@ -106,7 +143,7 @@ struct Band {
   float term = 1.0f;              // a ray stops at this opacity (1: once saturated, when it adds nothing)
   bool skip_stopped = true;       // nothing is formed for rays that stopped
   bool alpha0_zero = false;       // (NC == 1) the table's entry 0 is transparent
-  const std::vector<AxisTaps>* shared_cols = nullptr;  // per slice: the columns' taps (or built here)
+  const std::vector<ColumnSlice>* shared_cols = nullptr;  // per slice: what the columns need (or built here)
 
   // Which rays each sum is formed for. A ray that reached `term` takes no further samples, so
   // nothing is computed for it (live). Sums that only samples near a transparent brick need are
@@ -130,7 +167,8 @@ struct Band {
     using Px = std::array<float, NC>;
     constexpr int BB = MinMaxBricks::B;
 
-    std::vector<AxisTaps> cols(ring_n), rows(ring_n);
+    std::vector<ColumnSlice> cols(ring_n);
+    std::vector<AxisTaps> rows(ring_n);
     std::vector<std::vector<Px>> ring(ring_n, std::vector<Px>(size_t(BW) * BH));
     // [lo, hi) of the rays of each b row (per ring slot) and a row that may be non-zero.
     std::vector<std::vector<std::pair<int, int>>> brange(ring_n, std::vector<std::pair<int, int>>(BH, {0, 0}));
@@ -145,11 +183,6 @@ struct Band {
     std::vector<Runs> live(size_t(BH), Runs{{0, BW}});
     std::vector<std::vector<Runs>> need(ring_n, std::vector<Runs>(size_t(BH)));
     std::vector<std::vector<int>> users;  // per a row j: the b rows that read it
-    struct Seg {
-      int u0, u1;
-      long brick;
-    };
-    std::vector<Seg> segs;
     std::vector<Runs> known;
     std::vector<uint8_t> known_done;
     std::vector<const Runs*> lists;
@@ -163,39 +196,24 @@ struct Band {
         const bool before = kp < fz.k_first;
         const int ka = before ? fz.k_first : kp;
         const double A = fz.A(ka), inv_s = 1.0 / fz.sigma(ka);
-        // the columns' taps: every band's the same (shared_cols: built once for the frame)
-        if (!shared_cols) column_taps(fz, kr, kp, cols[slot]);
-        const AxisTaps& ct = shared_cols ? (*shared_cols)[size_t(kp)] : cols[slot];
+        // what the columns need of the slice: every band's the same (shared_cols: built once for
+        // the frame)
+        if (!shared_cols) column_slice(fz, kr, kp, one_hot, skip, cols[slot]);
+        const ColumnSlice& cs = shared_cols ? (*shared_cols)[size_t(kp)] : cols[slot];
+        const AxisTaps& ct = cs.taps;
         AxisTaps& rt = rows[slot];
         rt.build(BH, w0, A, fz.Bj(ka), fz.Nj, -fz.slots_below, fz.slots_above, kr, inv_s);
         if (before) std::fill(rt.exists.begin(), rt.exists.end(), 0);
-        {
-          int e0 = 0, e1 = BW, t0 = 0, t1 = BW;
-          while (e0 < BW && !ct.exists[e0]) ++e0;
-          while (e1 > e0 && !ct.exists[e1 - 1]) --e1;
-          while (t0 < BW && !ct.touches[t0]) ++t0;
-          while (t1 > t0 && !ct.touches[t1 - 1]) --t1;
-          erun[slot] = {e0, e1};
-          trun[slot] = {t0, t1};
-        }
-        const std::vector<uint8_t>& cneed = one_hot ? ct.exists : ct.touches;
+        erun[slot] = cs.erun;
+        trun[slot] = cs.trun;
         const std::vector<uint8_t>& rneed = one_hot ? rt.exists : rt.touches;
-        // the rays that need the slice: cneed is a run [cu0, cu1) since first[] ascends
-        int cu0 = 0, cu1 = BW;
-        while (cu0 < BW && !cneed[cu0]) ++cu0;
-        while (cu1 > cu0 && !cneed[cu1 - 1]) --cu1;
+        const int cu0 = cs.cu0, cu1 = cs.cu1;  // the rays that need the slice
+        const std::vector<Seg>& segs = cs.segs;
         // the rays whose b value of this slice is to be known
         auto& nd = need[slot];
         if (skip && cu0 < cu1) {
           const int kobj = fz.mirror_k ? fz.Nk - 1 - kp : kp;
           const long kb = long(kobj / BB) * skip->stride[fz.axis_k];
-          // the rays of [cu0, cu1) by the brick their first tap is in (first[] ascends)
-          segs.clear();
-          for (int u = cu0; u < cu1; ++u) {
-            const long bi = long(std::clamp(ct.first[u], 0, fz.Ni - 1) / BB) * skip->stride[fz.axis_i];
-            if (segs.empty() || segs.back().brick != bi) segs.push_back({u, u + 1, bi});
-            else segs.back().u1 = u + 1;
-          }
           const uint8_t* T = skip->transparent.data();
           // per brick row (its j brick): the rays whose b value is known (no transparent brick)
           const int nbj = (fz.Nj + BB - 1) / BB;
@@ -534,13 +552,14 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
     }
     // The columns' taps of every slice, once for all the bands (in turn by the threads), when
     // they take at most 64 MB; otherwise each band builds its own.
-    std::vector<AxisTaps> cols;
-    const double col_bytes = double(fz.Nk) * fz.base_w * (sizeof(int) + 2 + sizeof(float) * kernel.M);
+    std::vector<ColumnSlice> cols;
+    const double col_bytes = double(fz.Nk) * fz.base_w * (sizeof(int) + 2 + sizeof(float) * kernel.M + sizeof(Seg));
     if (nbands > 1 && col_bytes <= 64e6) {
       cols.resize(size_t(fz.Nk));
       std::atomic<int> next_slice{0};
+      const bool one_hot = kernel.interpolating();
       const auto build = [&] {
-        for (int k; (k = next_slice.fetch_add(1)) < fz.Nk;) column_taps(fz, kernel, k, cols[size_t(k)]);
+        for (int k; (k = next_slice.fetch_add(1)) < fz.Nk;) column_slice(fz, kernel, k, one_hot, skip, cols[size_t(k)]);
       };
       std::vector<std::thread> helpers;
       try {
