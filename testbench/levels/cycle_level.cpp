@@ -322,9 +322,13 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
         progress.finish();
         std::string where = "cycle " + std::to_string(done) + " of at most " + std::to_string(bound);
         if (frames.size() > 1) where += ", frame " + std::to_string(host.frame_index());
-        if (!rtl.config)
-          where += ", slice " + std::to_string(sys.cycle_core().address_generator.slice()) + " of " +
-                   std::to_string(frames[size_t(std::min<int>(host.frame_index(), int(frames.size()) - 1))]->fz.Nk);
+        if (!rtl.config) {
+          // (the frame's slice: a stream from a later slice counts from its first)
+          const int f = std::min<int>(host.frame_index(), int(frames.size()) - 1);
+          where += ", slice " +
+                   std::to_string(sys.cycle_core().address_generator.slice() + host.frames()[size_t(f)].program.first_slice) +
+                   " of " + std::to_string(frames[size_t(f)]->fz.Nk);
+        }
         if (probe) {
           CriticalSection cs;  // the dump is closed and renamed whole before the process ends
           probe->finish();
