@@ -336,7 +336,7 @@ check "the summary says which slices ran at cycle" grep -qF "window        slice
 json_checks "$T/o-window/report.json" "window report: the slices, the slices streamed and the cycles simulated | j['window']['slices'] == [4, 6] and j['window']['streamed_slices'][0] <= 4 and j['window']['simulated_cycles'] < j['cycles']
 window report: the frame's cycles are the full run's | j['cycles'] == $(python3 -c "import json;print(json.load(open('$T/o-cycle/report.json'))['cycles'])")
 window report: the samples are the full run's | j['samples'] == $(python3 -c "import json;print(json.load(open('$T/o-cycle/report.json'))['samples'])")
-window report: the time saved | j['window']['saved_s_estimated'] >= 0 and j['window']['full_frame_simulation_s_estimated'] > 0
+window report: the time saved (the whole frame at the run's rate, longer than the run) | j['window']['full_frame_simulation_s_estimated'] > j['window']['simulation_s'] > 0 and 'saved_s_estimated' in j['window']
 window report: the run records the window (for --from-report) | j['run']['window_slices'] == [4, 6]"
 run compare "$T/o-window/final.exr" "$T/o-cycle/final.exr" --json
 check "the window's image is the full run's, bit for bit" python3 -c "import json,sys; sys.exit(json.load(open('$T/out.txt'))['max_abs'] != 0)"
@@ -344,6 +344,7 @@ run render --from-report "$T/o-window/report.json" --out "$T/o-window-rerun"
 check "--from-report redoes the window of slices" python3 -c "import json,sys; sys.exit(json.load(open('$T/o-window-rerun/report.json'))['window']['slices'] != [4, 6])"
 expect_bad "--window-slices LAST < FIRST" "$T/o-win1" --window-slices -- render base.toml --level cycle --window-slices 6:4 --out "$T/o-win1"
 expect_bad "--window-slices without a colon" "$T/o-win2" --window-slices -- render base.toml --level cycle --window-slices 4 --out "$T/o-win2"
+expect_bad "--window-slices with a sign behind a space" "$T/o-win7" --window-slices -- render base.toml --level cycle --window-slices ' -1:4' --out "$T/o-win7"
 expect_bad "--window-slices past the frame's slices" "$T/o-win3" --window-slices 0:15 -- \
   render base.toml --level cycle --window-slices 4:99 --out "$T/o-win3"
 expect_bad "--window-slices at a golden level" "$T/o-win4" --window-slices golden-fixed -- \

@@ -7,4 +7,4 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
 cmake --build "$build" --target ppconv_golden_tests -j"$(nproc)" >/dev/null
 PPCONV_UPDATE_GOLDEN=1 "$build/ppconv_golden_tests" --gtest_filter='PinnedGolden.*'
-git -C "$here" --no-pager diff --stat -- vectors/golden-fixed
+git -C "$here" --no-pager diff --stat -- vectors/golden-fixed vectors/golden-float

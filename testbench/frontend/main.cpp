@@ -384,14 +384,15 @@ int main(int argc, char** argv) {
       throw ppconv::InputError("--waves-scope", "--waves", "--waves-scope and --waves-window need --waves FILE.fst");
     }
     if (*render && !window_slices.empty()) {
+      // exactly DIGITS:DIGITS (no sign, no space)
       const auto colon = window_slices.find(':');
       const std::string a = window_slices.substr(0, colon), b = colon == std::string::npos ? "" : window_slices.substr(colon + 1);
-      char* end = nullptr;
-      const long first = std::strtol(a.c_str(), &end, 10);
-      const bool ok_a = !a.empty() && *end == 0 && a[0] != '-';
-      const long last = std::strtol(b.c_str(), &end, 10);
-      const bool ok_b = !b.empty() && *end == 0 && b[0] != '-';
-      if (colon == std::string::npos || !ok_a || !ok_b || last < first || last > 1000000)
+      const auto digits = [](const std::string& x) {
+        return !x.empty() && x.size() <= 7 && std::all_of(x.begin(), x.end(), [](char c) { return c >= '0' && c <= '9'; });
+      };
+      const bool ok_a = digits(a), ok_b = digits(b);
+      const long first = ok_a ? std::stol(a) : -1, last = ok_b ? std::stol(b) : -1;
+      if (colon == std::string::npos || !ok_a || !ok_b || last < first)
         throw ppconv::InputError(window_slices, "--window-slices", "expects FIRST:LAST slices with 0 <= FIRST <= LAST");
       copt.window_first = int(first);
       copt.window_last = int(last);
@@ -444,7 +445,7 @@ int main(int argc, char** argv) {
                                "the cycle or rtl level\n", rr.waves_file.c_str(), eff_level.c_str());
         }
       }
-      if (rerun && window_slices.empty() && rr.window_first >= 0) {
+      if (rerun && window_slices.empty() && rr.window_first >= 0 && !estimate) {
         // the report's window of slices, redone at the cycle and rtl levels; --window-slices here takes its place
         if (eff_level == "cycle" || eff_level == "rtl") {
           copt.window_first = rr.window_first;

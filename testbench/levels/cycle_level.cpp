@@ -437,8 +437,22 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
       win.golden_samples_after =
           shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, after).samples;
     }
-    win.golden_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
     o.baseplane = c.image();
+    if (cosims[0]) {
+      // the checker's golden-fixed figures, of the window, made the whole frame's as the image is
+      FixedCompositor g(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
+      g.load(o.golden_baseplane);
+      if (win.last < p.fz.Nk - 1) {
+        FixedSlices after;
+        after.first = win.last + 1;
+        after.last = p.fz.Nk - 1;
+        after.onto = &g;
+        shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, after);
+      }
+      o.golden_baseplane = g.image();
+      o.golden_samples += win.golden_samples_before + win.golden_samples_after;
+    }
+    win.golden_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
     o.samples = win.golden_samples_before + win.samples + win.golden_samples_after;
   }
   if (window) out[0].window = win;

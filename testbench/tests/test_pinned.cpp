@@ -58,3 +58,45 @@ TEST(PinnedGolden, GoldenFixedOfEveryBuiltinSceneIsItsPinnedHash) {
   }
   EXPECT_EQ(got.size(), want.size()) << "a pinned scene is no longer built in";
 }
+
+// golden-float's images pinned the same way (vectors/golden-float/expected.json): its speed work
+// keeps every bit, and this is what shows it. The variants cover its code paths: post-classified
+// with and without the empty-space skipping, with early termination, the pre-classified path, the
+// opacity correction (the scalar compositing), a view in parts, and kernels along k (box, aa-).
+TEST(PinnedGolden, GoldenFloatOfItsCodePathsIsItsPinnedHash) {
+  const std::string file = std::string(PPCONV_SOURCE_DIR) + "/vectors/golden-float/expected.json";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+      {"builtin:sphere256", {"volume.size=64"}},
+      {"builtin:sphere256", {"volume.size=64", "render.empty_space_skipping=false"}},
+      {"builtin:sphere256", {"volume.size=64", "transfer.opacity=[[0,0.0],[255,1.0]]", "render.early_termination=0.95"}},
+      {"builtin:brainsmall", {"render.classification=pre", "render.opacity_bits=8"}},
+      {"builtin:brainsmall", {"render.opacity_correction=true"}},
+      {"builtin:demo", {"volume.size=48"}},
+      {"builtin:fig11c", {"volume.size=32"}},
+      {"builtin:extreme-perspective", {}},
+  };
+  json got = json::object();
+  for (const auto& [scene, sets] : variants) {
+    std::string key = scene;
+    for (const auto& x : sets) key += " " + x;
+    const Prepared p = prepare(load_scene(scene, sets));
+    const RenderRun r = render_level(p, "golden-float");
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)image_hash(r.baseplane));
+    got[key] = {{"hash", hex}, {"samples", r.samples}};
+  }
+  if (std::getenv("PPCONV_UPDATE_GOLDEN")) {
+    write_text_atomic(file, got.dump(1) + "\n");
+    std::cout << "updated " << file << "\n";
+    return;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file << " is missing: scripts/update-golden.sh writes it";
+  const json want = json::parse(in);
+  for (const auto& [key, g] : got.items()) {
+    ASSERT_TRUE(want.contains(key)) << key << " is not pinned (scripts/update-golden.sh)";
+    EXPECT_EQ(g, want[key]) << "golden-float's image of " << key
+                            << " changed; if that is intended, run scripts/update-golden.sh and say why in the commit";
+  }
+  EXPECT_EQ(got.size(), want.size());
+}

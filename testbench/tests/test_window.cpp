@@ -96,6 +96,7 @@ json run(const Prepared& p, int first, int last, long lo = -1, long hi = -1, con
     for (const auto& [e, s] : rec->events)
       if ((lo < 0 || e >= lo) && (hi < 0 || e <= hi)) ev.push_back(std::to_string(e) + " " + s);
     json j = {{"cycles", f.cycles}, {"samples", f.samples}, {"hash", image_hash(f.baseplane)},
+              {"golden_samples", f.golden_samples}, {"golden_hash", image_hash(f.golden_baseplane)},
               {"mismatch", r.mismatch}, {"first_mismatch", r.first_mismatch}, {"events", ev},
               {"first_event", rec->events.empty() ? -1 : rec->events.front().first},
               {"last_event", rec->events.empty() ? -1 : rec->events.back().first}};
@@ -177,6 +178,9 @@ TEST(Window, TheWindowsOutputsAreAFullRunsBitForBitAtTheFullRunsCycles) {
   EXPECT_EQ(w["hash"].get<uint64_t>(), golden_fixed_hash(p));
   EXPECT_EQ(w["samples"], f["samples"]);
   EXPECT_EQ(w["cycles"], f["cycles"]);
+  // the checker's golden-fixed figures are the whole frame's too
+  EXPECT_EQ(w["golden_samples"], f["golden_samples"]);
+  EXPECT_EQ(w["golden_hash"], f["golden_hash"]);
   // and it simulated a fraction of them: 5 slices streamed (19..23: lagrange3's k-taps) of 52
   EXPECT_EQ(w["window"]["stream"], json::array({19, 23}));
   EXPECT_LT(w["window"]["simulated_cycles"].get<long>(), f["cycles"].get<long>() / 5);
@@ -237,6 +241,10 @@ TEST(Window, EveryViewAndKernelIsBitExactWithGoldenFixedAndAFullRunsCycles) {
       {{"kernel.name=box", "kernel.width=3", "view.yaw=200"}, 30, -1},
       {{"kernel.name=aa-tent", "hardware.border_slots=false"}, 7, 9},
       {{"view.projection=parallel", "view.yaw=-20", "hardware.pipelines=8"}, 40, -1},
+      // an even M (k-phase 0, two taps ahead), a volume that is not a cube, aa-box with the border slots
+      {{"kernel.name=box", "kernel.width=4"}, 17, 19},
+      {{"volume.size=[40,56,36]", "view.yaw=200"}, 11, 14},
+      {{"kernel.name=aa-box"}, 25, 27},
   };
   for (const Case& c : cases) {
     const Prepared p = scene(c.sets);
@@ -252,6 +260,7 @@ TEST(Window, EveryViewAndKernelIsBitExactWithGoldenFixedAndAFullRunsCycles) {
     EXPECT_EQ(w["samples"], f["samples"]) << what;
     EXPECT_EQ(w["cycles"], f["cycles"]) << what;
     EXPECT_GT(w["window"]["core_samples"].get<uint64_t>(), 0u) << what;
+    EXPECT_EQ(w["golden_samples"], w["samples"]) << what;
   }
 }
 
