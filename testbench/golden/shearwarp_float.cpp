@@ -555,7 +555,7 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
   ShearWarpResult res;
   SkipMap own;
   if (opts.empty_space_skipping && !skip) {
-    own = SkipMap::build(MinMaxBricks::build(vol), vol, tf, kernel, opts);
+    own = SkipMap::build(MinMaxBricks::build(vol, threads), vol, tf, kernel, opts, threads);
     skip = &own;
   }
   if (skip && skip->transparent_bricks == 0) skip = nullptr;  // nothing to skip

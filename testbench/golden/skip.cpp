@@ -2,10 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
 
 namespace ppconv {
+namespace {
 
-MinMaxBricks MinMaxBricks::build(const Volume& vol) {
+// f(begin, end) over [0, n) in `threads` contiguous chunks, one thread each (0: every hardware
+// thread); each chunk writes only its own part of the result, so the result does not depend on
+// the number. An exception of one chunk is rethrown once all are joined.
+template <class F>
+void parallel_chunks(long n, int threads, const F& f) {
+  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = int(std::max(1L, std::min<long>(threads, n)));
+  std::mutex m;
+  std::exception_ptr first;
+  const auto chunk = [&](int t) {
+    try {
+      f(n * t / threads, n * (t + 1) / threads);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(m);
+      if (!first) first = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  int t = 1;
+  try {
+    for (; t < threads; ++t) pool.emplace_back(chunk, t);
+  } catch (const std::system_error&) {
+  }
+  for (int u = t; u < threads; ++u) chunk(u);  // (the chunks of the threads the system refused)
+  chunk(0);
+  for (auto& th : pool) th.join();
+  if (first) std::rethrow_exception(first);
+}
+
+}  // namespace
+
+MinMaxBricks MinMaxBricks::build(const Volume& vol, int threads) {
   MinMaxBricks m;
   m.dims = vol.dims;
   for (int a = 0; a < 3; ++a) m.nb[a] = (vol.dims[a] + B - 1) / B;
@@ -15,8 +51,9 @@ MinMaxBricks MinMaxBricks::build(const Volume& vol) {
   const int X = vol.dims[0], Y = vol.dims[1], Z = vol.dims[2];
   // per brick row (by, bz): the element-wise range of its B x B voxel rows (vectorises), then
   // the range of each B voxels of it
+  parallel_chunks(m.nb[2], threads, [&](long bz0, long bz1) {
   std::vector<uint16_t> lo(static_cast<size_t>(X)), hi(static_cast<size_t>(X));
-  for (int bz = 0; bz < m.nb[2]; ++bz)
+  for (int bz = int(bz0); bz < int(bz1); ++bz)
     for (int by = 0; by < m.nb[1]; ++by) {
       std::fill(lo.begin(), lo.end(), uint16_t(0xFFFF));
       std::fill(hi.begin(), hi.end(), uint16_t(0));
@@ -38,6 +75,7 @@ MinMaxBricks MinMaxBricks::build(const Volume& vol) {
         m.mx[base + size_t(bx)] = H;
       }
     }
+  });
   return m;
 }
 
@@ -56,7 +94,7 @@ double negative_weight_sum(const Kernel& k, const std::vector<double>& inv_sigma
 }
 
 SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const TransferFunction& tf, const Kernel& kernel,
-                       const RenderOptions& opts) {
+                       const RenderOptions& opts, int threads) {
   constexpr int B = MinMaxBricks::B;
   SkipMap s;
   s.nb = mm.nb;
@@ -103,7 +141,8 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
   const auto& nb = mm.nb;
   const size_t NX = size_t(nb[0]);
   std::vector<uint16_t> lo(mm.mn.size()), hi(mm.mx.size());
-  for (size_t row = 0; row < mm.mn.size() / NX; ++row)
+  parallel_chunks(long(mm.mn.size() / NX), threads, [&](long r0, long r1) {
+  for (size_t row = size_t(r0); row < size_t(r1); ++row)
     for (int bx = 0; bx < nb[0]; ++bx) {
       uint16_t L = 0xFFFF, H = 0;
       for (int d = std::max(0, bx - R); d <= std::min(nb[0] - 1, bx + R); ++d)
@@ -111,13 +150,17 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
       lo[row * NX + size_t(bx)] = L;
       hi[row * NX + size_t(bx)] = H;
     }
+  });
   std::vector<uint16_t> tlo(lo.size()), thi(hi.size());
   for (int a = 1; a < 3; ++a) {
     const int n_a = nb[a];
     const size_t st = size_t(s.stride[a]);
     const size_t outer = lo.size() / (st * size_t(n_a));  // the blocks above axis a
-    for (size_t o = 0; o < outer; ++o)
-      for (int c = 0; c < n_a; ++c) {
+    parallel_chunks(long(outer) * n_a, threads, [&](long q0, long q1) {
+    for (long q = q0; q < q1; ++q) {
+      const size_t o = size_t(q / n_a);
+      const int c = int(q % n_a);
+      {
         uint16_t* __restrict L = &tlo[o * st * size_t(n_a) + size_t(c) * st];
         uint16_t* __restrict H = &thi[o * st * size_t(n_a) + size_t(c) * st];
         std::fill(L, L + st, uint16_t(0xFFFF));
@@ -128,6 +171,8 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
           for (size_t x = 0; x < st; ++x) L[x] = std::min(L[x], sl[x]), H[x] = std::max(H[x], sh[x]);
         }
       }
+    }
+    });
     std::swap(lo, tlo);
     std::swap(hi, thi);
   }
@@ -142,7 +187,8 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
     first.assign(size_t(vol.dims[size_t(b)]) * size_t(vol.dims[size_t(c)]), int16_t(1));
     last.assign(first.size(), int16_t(0));
     const int n = vol.dims[size_t(a)];
-    for (int cc = 0; cc < vol.dims[size_t(c)]; ++cc)
+    parallel_chunks(vol.dims[size_t(c)], threads, [&](long cc0, long cc1) {
+    for (int cc = int(cc0); cc < int(cc1); ++cc)
       for (int cb = 0; cb < vol.dims[size_t(b)]; ++cb) {
         const long brow = s.stride[size_t(b)] * (cb / B) + s.stride[size_t(c)] * (cc / B);
         int b0 = 0, b1 = nb[a] - 1;
@@ -157,9 +203,12 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
         first[size_t(cb) + size_t(vol.dims[size_t(b)]) * size_t(cc)] = int16_t(i0);
         last[size_t(cb) + size_t(vol.dims[size_t(b)]) * size_t(cc)] = int16_t(i1);
       }
+    });
   }
   s.transparent.assign(lo.size(), 0);
-  for (int bz = 0; bz < nb[2]; ++bz)
+  std::vector<uint64_t> marked(size_t(nb[2]), 0);  // per brick slice (summed below)
+  parallel_chunks(nb[2], threads, [&](long bz0, long bz1) {
+  for (int bz = int(bz0); bz < int(bz1); ++bz)
     for (int by = 0; by < nb[1]; ++by)
       for (int bx = 0; bx < nb[0]; ++bx) {
         const int c[3] = {bx, by, bz};
@@ -185,8 +234,10 @@ SkipMap SkipMap::build(const MinMaxBricks& mm, const Volume& vol, const Transfer
           t = !any_nonzero(long(L), long(H));
         }
         s.transparent[size_t(idx)] = t;
-        s.transparent_bricks += t;
+        marked[size_t(bz)] += t;
       }
+  });
+  for (uint64_t x : marked) s.transparent_bricks += x;
   return s;
 }
 

@@ -22,7 +22,8 @@ struct MinMaxBricks {
   std::array<int, 3> dims{0, 0, 0};  // the volume's
   std::array<int, 3> nb{0, 0, 0};    // bricks per axis
   std::vector<uint16_t> mn, mx;      // per brick, index bx + nb[0] (by + nb[1] bz)
-  static MinMaxBricks build(const Volume& vol);
+  // threads: 0 for every hardware thread (the result is the same for any number)
+  static MinMaxBricks build(const Volume& vol, int threads = 0);
 };
 
 // Per brick: 1 when every sample whose taps lie within `reach` voxels of one of its voxels is
@@ -47,7 +48,7 @@ struct SkipMap {
   double overshoot = 0;  // the kernel's: the sum of its negative 3D weights' magnitudes
 
   static SkipMap build(const MinMaxBricks& mm, const Volume& vol, const TransferFunction& tf, const Kernel& kernel,
-                       const RenderOptions& opts);
+                       const RenderOptions& opts, int threads = 0);
   // brick index along each object axis of a voxel coordinate
   static int brick_of(int v) { return v / MinMaxBricks::B; }
 };

@@ -74,7 +74,7 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
   if (p.multi_part() && level == "golden-float") {
     SkipMap skip;
     if (p.render.empty_space_skipping)
-      skip = SkipMap::build(MinMaxBricks::build(p.volume), p.volume, p.transfer, p.cfg.kernel, p.render);
+      skip = SkipMap::build(MinMaxBricks::build(p.volume, threads), p.volume, p.transfer, p.cfg.kernel, p.render, threads);
     const auto res = golden_float_parts(p, p.render, threads, p.render.empty_space_skipping ? &skip : nullptr,
                                         &r.part_baseplanes);
     r.samples = res.samples;
@@ -93,7 +93,7 @@ RenderRun render_level(const Prepared& p, const std::string& level, const LevelO
     SkipMap skip;
     double skip_s = 0;
     if (p.render.empty_space_skipping) {
-      skip = SkipMap::build(MinMaxBricks::build(p.volume), p.volume, p.transfer, p.cfg.kernel, p.render);
+      skip = SkipMap::build(MinMaxBricks::build(p.volume, threads), p.volume, p.transfer, p.cfg.kernel, p.render, threads);
       skip_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     auto res = shearwarp_float(p.volume, p.fz, p.cfg.kernel, p.transfer, p.render, threads,

@@ -127,6 +127,42 @@ TEST(EmptySpaceSkipping, BricksOnlyWhereTheTransferFunctionIsZeroAround) {
     }
 }
 
+TEST(EmptySpaceSkipping, TheMapIsTheSameOnAnyNumberOfThreads) {
+  // (built in chunks of brick slices, rows and axes, one thread each) on a volume that is not a
+  // cube, so that every axis has its own extent; and each row extent is the row's non-zero voxels
+  const Prepared p = scene("builtin:sphere256", {"volume.size=[88,96,80]"});
+  const MinMaxBricks m1 = MinMaxBricks::build(p.volume, 1), m3 = MinMaxBricks::build(p.volume, 3);
+  EXPECT_EQ(m1.mn, m3.mn);
+  EXPECT_EQ(m1.mx, m3.mx);
+  const SkipMap s1 = SkipMap::build(m1, p.volume, p.transfer, p.cfg.kernel, p.render, 1);
+  const SkipMap s3 = SkipMap::build(m1, p.volume, p.transfer, p.cfg.kernel, p.render, 3);
+  EXPECT_EQ(s1.transparent, s3.transparent);
+  EXPECT_EQ(s1.transparent_bricks, s3.transparent_bricks);
+  EXPECT_GT(s1.transparent_bricks, 0u);
+  EXPECT_EQ(s1.row_first, s3.row_first);
+  EXPECT_EQ(s1.row_last, s3.row_last);
+  const auto& d = p.volume.dims;
+  for (int a = 0; a < 3; ++a) {
+    const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;
+    for (int cc = 0; cc < d[size_t(c)]; ++cc)
+      for (int cb = 0; cb < d[size_t(b)]; ++cb) {
+        int lo = d[size_t(a)], hi = -1;
+        for (int x = 0; x < d[size_t(a)]; ++x) {
+          int q[3];
+          q[a] = x, q[b] = cb, q[c] = cc;
+          if (p.volume.at(q[0], q[1], q[2]) != 0) lo = std::min(lo, x), hi = x;
+        }
+        const size_t row = size_t(cb) + size_t(d[size_t(b)]) * size_t(cc);
+        if (hi < 0) {
+          ASSERT_GT(s1.row_first[size_t(a)][row], s1.row_last[size_t(a)][row]) << "axis " << a << " row " << row;
+        } else {
+          ASSERT_EQ(s1.row_first[size_t(a)][row], lo) << "axis " << a << " row " << row;
+          ASSERT_EQ(s1.row_last[size_t(a)][row], hi) << "axis " << a << " row " << row;
+        }
+      }
+  }
+}
+
 TEST(EarlyTermination, OnlyRaysThatReachedItChangeAndByLessThanWhatWasLeft) {
   for (const double term : {0.95, 0.8}) {
     const Prepared p = scene("builtin:sphere256", {"volume.size=64", "transfer.opacity=[[0,0.0],[255,1.0]]"});
