@@ -2,10 +2,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
-#include <functional>
-#include <mutex>
-#include <system_error>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -15,6 +11,7 @@
 
 #include "golden/shearwarp.h"
 #include "golden/skip.h"
+#include "golden/threads.h"
 #include "support/work_meter.h"
 
 namespace ppconv {
@@ -504,31 +501,6 @@ struct Band {
   }
 };
 
-// Runs `work` on this thread and threads - 1 more (each takes its share from a counter of the
-// caller's); a thread the system refuses leaves its share to the others. An exception of one
-// (bad_alloc) is rethrown here once every thread is joined.
-void on_threads(int threads, const std::function<void()>& work) {
-  std::mutex m;
-  std::exception_ptr first;
-  const auto guarded = [&] {
-    try {
-      work();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(m);
-      if (!first) first = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  try {
-    for (int t = 1; t < threads; ++t) pool.emplace_back(guarded);
-  } catch (const std::system_error&) {
-    // the system refused a thread: the others take its share
-  }
-  guarded();
-  for (auto& th : pool) th.join();
-  if (first) std::rethrow_exception(first);
-}
-
 float correction_exponent(const Factorization& fz, const RenderOptions& opts) {
   if (!opts.opacity_correction) return 1.0f;
   // Path length of a ray through one slice (slice spacing 1), from the shear at the volume
@@ -586,14 +558,14 @@ ShearWarpResult shearwarp_float(const Volume& vol, const Factorization& fz, cons
       cols.resize(size_t(fz.Nk));
       std::atomic<int> next_slice{0};
       const bool one_hot = kernel.interpolating();
-      on_threads(threads, [&] {
+      run_threads(threads, [&](int) {  // (each takes slices from the counter)
         for (int k; (k = next_slice.fetch_add(1)) < fz.Nk;) column_slice(fz, kernel, k, one_hot, skip, cols[size_t(k)]);
       });
       for (auto& b : bands) b.shared_cols = &cols;
     }
     WorkPhase phase("golden-float", "slices", uint64_t(fz.Nk), uint64_t(nbands));  // each band counts every slice
     std::atomic<int> next{0};
-    on_threads(threads, [&] {
+    run_threads(threads, [&](int) {  // (each takes bands from the counter)
       for (int b; (b = next.fetch_add(1)) < nbands;) bands[size_t(b)].run();
     });
     for (auto& b : bands) res.samples += b.samples, res.sums += b.sums;

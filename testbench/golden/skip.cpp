@@ -2,44 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <system_error>
 #include <thread>
 
+#include "golden/threads.h"
+
 namespace ppconv {
-namespace {
-
-// f(begin, end) over [0, n) in `threads` contiguous chunks, one thread each (0: every hardware
-// thread); each chunk writes only its own part of the result, so the result does not depend on
-// the number. An exception of one chunk is rethrown once all are joined.
-template <class F>
-void parallel_chunks(long n, int threads, const F& f) {
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = int(std::max(1L, std::min<long>(threads, n)));
-  std::mutex m;
-  std::exception_ptr first;
-  const auto chunk = [&](int t) {
-    try {
-      f(n * t / threads, n * (t + 1) / threads);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(m);
-      if (!first) first = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  int t = 1;
-  try {
-    for (; t < threads; ++t) pool.emplace_back(chunk, t);
-  } catch (const std::system_error&) {
-  }
-  for (int u = t; u < threads; ++u) chunk(u);  // (the chunks of the threads the system refused)
-  chunk(0);
-  for (auto& th : pool) th.join();
-  if (first) std::rethrow_exception(first);
-}
-
-}  // namespace
 
 MinMaxBricks MinMaxBricks::build(const Volume& vol, int threads) {
   MinMaxBricks m;

@@ -92,6 +92,18 @@ nlohmann::json resources(const System& sys) {
           {"weight_table_words", P.weight_table_words}};
 }
 
+// golden-fixed's compositing of the frame's slices first .. last onto `onto` (nothing when
+// first > last), in the elaborated formats: its samples. (A window of slices: the slices before
+// and after it.)
+uint64_t composite_slices(const Prepared& p, const CoreParams& P, int first, int last, FixedCompositor& onto) {
+  if (first > last) return 0;
+  FixedSlices s;
+  s.first = first;
+  s.last = last;
+  s.onto = &onto;
+  return shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, P.fmt, p.transfer, nullptr, p.cfg.border, s).samples;
+}
+
 }  // namespace
 
 CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const CycleOptions& opt) {
@@ -165,19 +177,11 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     win.last = opt.window_last;
     win.stream_first = wp.first_slice;
     win.stream_last = wp.first_slice + int(wp.get(N_K)) - 1;
-    win.register_writes = long(wp.writes.size());
     win.stream_offset = long(wp.first_slice - full.first_slice) * long(wp.get(SLICE_CYCLES));
     win.edge_offset = long(full.writes.size()) - long(wp.writes.size()) + win.stream_offset;
     const auto g0 = std::chrono::steady_clock::now();
     start = std::make_unique<FixedCompositor>(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
-    if (win.first > 0) {
-      FixedSlices before;
-      before.first = 0;
-      before.last = win.first - 1;
-      before.onto = start.get();
-      win.golden_samples_before =
-          shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, before).samples;
-    }
+    win.golden_samples_before = composite_slices(p, params, 0, win.first - 1, *start);
     win.golden_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
     auto& words = progs[0].preload;
     words.resize(size_t(p.fz.base_w) * size_t(p.fz.base_h));
@@ -418,8 +422,7 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     const Prepared& p = p0;
     win.simulated_cycles = o.cycles;
     win.samples = o.samples;
-    win.core_baseplane = o.baseplane;
-    const long more_writes = long(full.writes.size()) - win.register_writes;
+    const long more_writes = long(full.writes.size()) - long(host.frames()[0].program.writes.size());
     const long more_reads = full.read_cycles() - host.frames()[0].program.read_cycles();
     o.cycles += more_writes + more_reads;
     o.register_write_cycles += more_writes;
@@ -429,26 +432,13 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     const auto g0 = std::chrono::steady_clock::now();
     FixedCompositor c(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
     c.load(o.baseplane);
-    if (win.last < p.fz.Nk - 1) {
-      FixedSlices after;
-      after.first = win.last + 1;
-      after.last = p.fz.Nk - 1;
-      after.onto = &c;
-      win.golden_samples_after =
-          shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, after).samples;
-    }
+    win.golden_samples_after = composite_slices(p, params, win.last + 1, p.fz.Nk - 1, c);
     o.baseplane = c.image();
     if (cosims[0]) {
       // the checker's golden-fixed figures, of the window, made the whole frame's as the image is
       FixedCompositor g(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
       g.load(o.golden_baseplane);
-      if (win.last < p.fz.Nk - 1) {
-        FixedSlices after;
-        after.first = win.last + 1;
-        after.last = p.fz.Nk - 1;
-        after.onto = &g;
-        shearwarp_fixed(p.volume, p.fz, p.cfg.kernel, params.fmt, p.transfer, nullptr, p.cfg.border, after);
-      }
+      composite_slices(p, params, win.last + 1, p.fz.Nk - 1, g);
       o.golden_baseplane = g.image();
       o.golden_samples += win.golden_samples_before + win.golden_samples_after;
     }

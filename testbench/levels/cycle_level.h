@@ -75,13 +75,11 @@ struct CycleFrame {
     int first = 0, last = 0;              // the slices composited by the core
     int stream_first = 0, stream_last = 0;  // the slices streamed
     long simulated_cycles = 0;            // the run's own: its register writes, its stream, the drain
-    long register_writes = 0;             // the run's register writes
     long edge_offset = 0;                 // a full run's clock edge of this run's edge 0 (from its frame start on)
     long stream_offset = 0;               // a full run's stream cycle of this run's stream cycle 0
     uint64_t samples = 0;                 // the core's (the window's slices)
     uint64_t golden_samples_before = 0, golden_samples_after = 0;
     double golden_s = 0;                  // golden-fixed's slices before and after
-    Image core_baseplane;                 // the base plane the core left
   } window;
   std::string first_mismatch;  // "rendering pipeline 2 sample (i,j,k)=(5,7,3) cycle 1234: expected 0x1a3, got 0x1a4"
 };

@@ -31,6 +31,31 @@ uint64_t image_hash(const Image& img) {
 
 const std::string kFile = std::string(PPCONV_SOURCE_DIR) + "/vectors/golden-fixed/expected.json";
 
+std::string hash_hex(const Image& img) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)image_hash(img));
+  return hex;
+}
+
+// Writes `got` to `file` under PPCONV_UPDATE_GOLDEN; otherwise expects every entry of `got` as
+// `file` pins it, and as many. (`model`, `prefix`: the messages' words for the model and its keys)
+void check_pinned(const std::string& file, const json& got, const std::string& model, const std::string& prefix) {
+  if (std::getenv("PPCONV_UPDATE_GOLDEN")) {
+    write_text_atomic(file, got.dump(1) + "\n");
+    std::cout << "updated " << file << "\n";
+    return;
+  }
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file << " is missing: scripts/update-golden.sh writes it";
+  const json want = json::parse(in);
+  for (const auto& [key, g] : got.items()) {
+    ASSERT_TRUE(want.contains(key)) << prefix << key << " is not pinned (scripts/update-golden.sh)";
+    EXPECT_EQ(g, want[key]) << model << "'s image of " << prefix << key
+                            << " changed; if that is intended, run scripts/update-golden.sh and say why in the commit";
+  }
+  EXPECT_EQ(got.size(), want.size()) << "a pinned entry is no longer rendered";
+}
+
 }  // namespace
 
 TEST(PinnedGolden, GoldenFixedOfEveryBuiltinSceneIsItsPinnedHash) {
@@ -39,24 +64,10 @@ TEST(PinnedGolden, GoldenFixedOfEveryBuiltinSceneIsItsPinnedHash) {
     const Prepared p = prepare(load_scene(std::string("builtin:") + b.name));
     // (a view in parts: their base planes side by side, the samples of all)
     const RenderRun r = render_level(p, "golden-fixed");
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)image_hash(r.baseplane));
-    got[b.name] = {{"hash", hex}, {"samples", r.samples}, {"baseplane", {r.baseplane.width, r.baseplane.height}}};
+    got[b.name] = {{"hash", hash_hex(r.baseplane)}, {"samples", r.samples},
+                   {"baseplane", {r.baseplane.width, r.baseplane.height}}};
   }
-  if (std::getenv("PPCONV_UPDATE_GOLDEN")) {
-    write_text_atomic(kFile, got.dump(1) + "\n");
-    std::cout << "updated " << kFile << "\n";
-    return;
-  }
-  std::ifstream in(kFile);
-  ASSERT_TRUE(in) << kFile << " is missing: scripts/update-golden.sh writes it";
-  const json want = json::parse(in);
-  for (const auto& [name, g] : got.items()) {
-    ASSERT_TRUE(want.contains(name)) << "builtin:" << name << " is not pinned (scripts/update-golden.sh)";
-    EXPECT_EQ(g, want[name]) << "golden-fixed's image of builtin:" << name
-                             << " changed; if that is intended, run scripts/update-golden.sh and say why in the commit";
-  }
-  EXPECT_EQ(got.size(), want.size()) << "a pinned scene is no longer built in";
+  check_pinned(kFile, got, "golden-fixed", "builtin:");
 }
 
 // golden-float's images pinned the same way (vectors/golden-float/expected.json): its speed work
@@ -81,22 +92,7 @@ TEST(PinnedGolden, GoldenFloatOfItsCodePathsIsItsPinnedHash) {
     for (const auto& x : sets) key += " " + x;
     const Prepared p = prepare(load_scene(scene, sets));
     const RenderRun r = render_level(p, "golden-float");
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)image_hash(r.baseplane));
-    got[key] = {{"hash", hex}, {"samples", r.samples}};
+    got[key] = {{"hash", hash_hex(r.baseplane)}, {"samples", r.samples}};
   }
-  if (std::getenv("PPCONV_UPDATE_GOLDEN")) {
-    write_text_atomic(file, got.dump(1) + "\n");
-    std::cout << "updated " << file << "\n";
-    return;
-  }
-  std::ifstream in(file);
-  ASSERT_TRUE(in) << file << " is missing: scripts/update-golden.sh writes it";
-  const json want = json::parse(in);
-  for (const auto& [key, g] : got.items()) {
-    ASSERT_TRUE(want.contains(key)) << key << " is not pinned (scripts/update-golden.sh)";
-    EXPECT_EQ(g, want[key]) << "golden-float's image of " << key
-                            << " changed; if that is intended, run scripts/update-golden.sh and say why in the commit";
-  }
-  EXPECT_EQ(got.size(), want.size());
+  check_pinned(file, got, "golden-float", "");
 }
