@@ -320,23 +320,16 @@ module convolution_group #(
         assign c_s = p_s[(s-1)*64 +: 64];
         assign c_f = p_f[(s-1)*64 +: 64];
       end else if (AXIS == 1) begin : j_delay  // the row period (Table 3: V/N_p)
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_v[(s-1)*64 +: 64]), .out_o(c_v));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_t[(s-1)*64 +: 64]), .out_o(c_t));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) ds (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_s[(s-1)*64 +: 64]), .out_o(c_s));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP), .RESET(`F_RESET)) df (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
-                                                      .len_i(period_q), .in_i(p_f[(s-1)*64 +: 64]), .out_o(c_f));
+        // one line for the element's four words (lanes v, t, s, f), one pointer
+        delay_line #(.LANES(4), .WIDTH(64), .CAP(DELAY_CAP), .RESET({`F_RESET, 64'd0, 64'd0, 64'd0})) j_line (
+          .clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
+          .in_i({p_f[(s-1)*64 +: 64], p_s[(s-1)*64 +: 64], p_t[(s-1)*64 +: 64], p_v[(s-1)*64 +: 64]}),
+          .out_o({c_f, c_s, c_t, c_v}));
       end else begin : k_delay  // the slice period (Table 3: V^2/N_p)
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_v[(s-1)*64 +: 64]), .out_o(c_v));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) dt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_t[(s-1)*64 +: 64]), .out_o(c_t));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP)) ds (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
-                                                      .in_i(p_s[(s-1)*64 +: 64]), .out_o(c_s));
-        delay_line #(.WIDTH(64), .CAP(DELAY_CAP), .RESET(`F_RESET)) df (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
-                                                      .len_i(period_q), .in_i(p_f[(s-1)*64 +: 64]), .out_o(c_f));
+        delay_line #(.LANES(4), .WIDTH(64), .CAP(DELAY_CAP), .RESET({`F_RESET, 64'd0, 64'd0, 64'd0})) k_line (
+          .clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(period_q),
+          .in_i({p_f[(s-1)*64 +: 64], p_s[(s-1)*64 +: 64], p_t[(s-1)*64 +: 64], p_v[(s-1)*64 +: 64]}),
+          .out_o({c_f, c_s, c_t, c_v}));
       end
 
       // -- the tap: L_s through the folding delays, or the left-folding delay and then them
@@ -344,13 +337,10 @@ module convolution_group #(
       wire [63:0] lat_t = chain_t_i[(s-1)*64 +: 64];
       wire [63:0] lat_f = chain_f_i[(s-1)*64 +: 64];
       wire [63:0] left_v, left_t, left_f;
-      if (1) begin : left_folding_delay  // Table 3: V/N_p
-        delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lv (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
-                                                     .in_i(lat_v), .out_o(left_v));
-        delay_line #(.WIDTH(64), .CAP(LEFT_CAP)) lt (.clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
-                                                     .in_i(lat_t), .out_o(left_t));
-        delay_line #(.WIDTH(64), .CAP(LEFT_CAP), .RESET(`F_RESET)) lf (.clk_i(clk_i), .en_i(en_i), .start_i(start_i),
-                                                     .len_i(left_len_q), .in_i(lat_f), .out_o(left_f));
+      if (1) begin : left_folding_delay  // Table 3: V/N_p (a tap's three words: lanes v, t, f)
+        delay_line #(.LANES(3), .WIDTH(64), .CAP(LEFT_CAP), .RESET({`F_RESET, 64'd0, 64'd0})) left_line (
+          .clk_i(clk_i), .en_i(en_i), .start_i(start_i), .len_i(left_len_q),
+          .in_i({lat_f, lat_t, lat_v}), .out_o({left_f, left_t, left_v}));
       end
       // fold(x) = L_s(t - x) and left(x) = (after the left-folding delay)(t - x), x = 0 .. A
       reg [63:0] fv_q [1:FOLDS], ft_q [1:FOLDS], ff_q [1:FOLDS];

@@ -251,9 +251,9 @@ EOF
         k = id
         if (k ~ /(^|\.)rom_q$/) k = "weight ROM (rom_q)"
         else if (k ~ /(^|\.)box_q$/) k = "box weights (box_q)"
-        else if (k ~ /(^|\.)j_delay\./ || k ~ /j_group\..*\.d[vtsf]\.mem_q$/) k = "j-delay lines"
-        else if (k ~ /(^|\.)k_delay\./ || k ~ /k_group\..*\.d[vtsf]\.mem_q$/) k = "k-delay lines"
-        else if (k ~ /(^|\.)left_folding_delay\./ || k ~ /\.l[vtf]\.mem_q$/) k = "left-folding delay lines"
+        else if (k ~ /(^|\.)j_delay\./ || k ~ /\.j_line\./) k = "j-delay lines"
+        else if (k ~ /(^|\.)k_delay\./ || k ~ /\.k_line\./) k = "k-delay lines"
+        else if (k ~ /(^|\.)left_folding_delay\./ || k ~ /\.left_line\./) k = "left-folding delay lines"
         else if (k ~ /(^|\.)lut_[rgba]_q$/) k = "transfer-function LUT"
         else if (k ~ /\.(t0i_q|t0j_q|d_q|a_q)$/) k = "shear slice tables"
         else if (k ~ /(^|\.)regs_q$/) k = "register file"
