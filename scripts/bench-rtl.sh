@@ -6,9 +6,9 @@
 # vector folder. Prints one line per scene and level.
 # Usage: scripts/bench-rtl.sh [BUILD_DIR]
 #   The default build verilates one of the matrix's four configurations (np4_m3_v256); a build with
-#   all four: cmake -S . -B build-bench -DPPCONV_RTL_DEFAULT_CONFIGS="np4_m2_v256:4:2:256:512:8:default:0:0;
-#   np4_m3_v256:4:3:256:512:8:default:0:0;np8_m2_v256:8:2:256:512:8:default:0:0;np8_m3_v256:8:3:256:512:8:default:0:0"
-#   && cmake --build build-bench --target ppconv (rtl/README.md, Performance).
+#   all four besides the default ones (PPCONV_RTL_CONFIGS adds to them; several minutes each):
+#     cmake -S . -B build-bench -DPPCONV_RTL_CONFIGS='np4_m2_v256:4:2:256:512:8:default:0:0;np8_m2_v256:8:2:256:512:8:default:0:0;np8_m3_v256:8:3:256:512:8:default:0:0'
+#     cmake --build build-bench --target ppconv          (rtl/README.md, Performance)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
@@ -52,7 +52,8 @@ for np in 4 8; do
   done
 done
 # Verilator against Icarus on the same vector folder (the small configuration)
-if ! "$ppconv" rtl-configs | grep -q '^np2_m2_v32 '; then
+configs=$("$ppconv" rtl-configs)
+if ! grep -q '^np2_m2_v32 ' <<<"$configs"; then
   echo "vectors: Verilator against Icarus needs np2_m2_v32 (the default build has it; this build does not)"
   exit 0
 fi
