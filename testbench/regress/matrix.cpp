@@ -138,10 +138,11 @@ fs::path g_matrix_dir;  // the matrix's folder, for table_file (set by load_matr
 
 void read_expect(const std::string& file, const std::string& field, const toml::table& t, Expect& e,
                  const std::set<std::string>& skip = {}) {
-  for (auto&& [k, v] : t) {
+  for (auto&& [k, node] : t) {
     const std::string key(k.str());
     if (skip.count(key)) continue;
     const std::string f = field + "." + key;
+    const toml::node& v = node;  // (a lambda may not capture a structured binding in C++17)
     auto need_bool = [&]() {
       if (!v.is_boolean()) throw InputError(file, f, "expects true or false" + where(v));
       return v.as_boolean()->get();
@@ -475,7 +476,7 @@ void expand_product(const std::string& path, const toml::table& t, const std::st
   // exclude rules name axes
   for (size_t i = 0; i < excludes.size(); ++i)
     for (const auto& [k, v] : excludes[i].keys)
-      if (std::none_of(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == k; }))
+      if (std::none_of(axes.begin(), axes.end(), [&name = k](const Axis& a) { return a.name == name; }))
         throw InputError(path, prefix + "exclude[" + std::to_string(i) + "]." + k, "names no axis of [axes]");
 
   std::vector<ExpectRule> expects = outer_expects;
@@ -615,8 +616,9 @@ Matrix load_matrix(const std::string& path) {
       std::string name;
       std::vector<std::pair<std::string, const toml::node*>> entries;
       flatten(it, "", entries, {"expect"});
-      for (const auto& [k, v] : entries) {
+      for (const auto& [k, node] : entries) {
         const std::string f = field + "." + k;
+        const toml::node* v = node;  // (a lambda may not capture a structured binding in C++17)
         auto str = [&]() {
           if (!v->is_string()) throw InputError(path, f, "expects a string" + where(*v));
           return v->as_string()->get();
