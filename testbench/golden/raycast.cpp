@@ -2,11 +2,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "golden/shearwarp.h"
+#include "golden/threads.h"
 #include "support/work_meter.h"
 
 namespace ppconv {
@@ -125,15 +125,7 @@ Image raycast(const Volume& vol, const Factorization& fz, const TransferFunction
       }
   };
   WorkPhase phase("raycast", "rows", uint64_t(height));
-  std::vector<std::thread> pool;
-  pool.reserve(size_t(threads));
-  try {
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  } catch (const std::system_error&) {
-    // the system refused a thread: the threads started and this one render every row
-  }
-  worker(0);
-  for (auto& th : pool) th.join();
+  run_threads(threads, worker);  // (a thread the system refuses: the others render its rows)
   if (samples_out) {
     *samples_out = 0;
     for (auto n : counts) *samples_out += n;

@@ -430,16 +430,24 @@ CycleResult run_cycle_frames(const std::vector<const Prepared*>& frames, const C
     o.read_cycles += more_reads;
     // golden-fixed's slices after the window, onto the base plane the core left
     const auto g0 = std::chrono::steady_clock::now();
+    // (the checker's golden-fixed base plane the same way: when it equals the core's, the same
+    // slices onto it give the same image, composited once)
+    const bool golden_same = cosims[0] && o.golden_baseplane.width == o.baseplane.width &&
+                             o.golden_baseplane.height == o.baseplane.height && o.golden_baseplane.px == o.baseplane.px;
     FixedCompositor c(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
     c.load(o.baseplane);
     win.golden_samples_after = composite_slices(p, params, win.last + 1, p.fz.Nk - 1, c);
     o.baseplane = c.image();
     if (cosims[0]) {
       // the checker's golden-fixed figures, of the window, made the whole frame's as the image is
-      FixedCompositor g(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
-      g.load(o.golden_baseplane);
-      composite_slices(p, params, win.last + 1, p.fz.Nk - 1, g);
-      o.golden_baseplane = g.image();
+      if (golden_same) {
+        o.golden_baseplane = o.baseplane;
+      } else {
+        FixedCompositor g(params.fmt, p.transfer, p.fz.base_w, p.fz.base_h);
+        g.load(o.golden_baseplane);
+        composite_slices(p, params, win.last + 1, p.fz.Nk - 1, g);
+        o.golden_baseplane = g.image();
+      }
       o.golden_samples += win.golden_samples_before + win.golden_samples_after;
     }
     win.golden_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
